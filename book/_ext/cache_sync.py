@@ -1,0 +1,75 @@
+"""Make jupyter-cache and Sphinx notice changes to ``nav/`` and ``data/``.
+
+jupyter-cache keys an executed notebook on its own code cells only, and Sphinx
+re-reads a chapter only when the chapter file changes. Neither sees an edit to
+the imported ``nav`` package or to the assumptions in ``data/``. The Makefile
+runs this script before every build: when the digest of ``nav/`` and
+``data/`` differs from the one recorded at the previous build, it drops the
+cached executions of the chapters that import ``nav`` and the Sphinx
+environment, so those chapters (and only those) are executed again.
+
+Usage: python book/_ext/cache_sync.py ROOT STAGE
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+import shutil
+import sys
+from pathlib import Path
+
+USES_NAV = re.compile(r"^\s*(import nav\b|from nav\b)", re.MULTILINE)
+
+
+def inputs_digest(root: Path) -> str:
+    """SHA-256 over the names and contents of nav/**/*.py and data/**."""
+    digest = hashlib.sha256()
+    files = sorted(
+        [p for p in (root / "nav").rglob("*.py")]
+        + [p for p in (root / "data").rglob("*") if p.is_file()]
+    )
+    for path in files:
+        digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(b"\0")
+        digest.update(path.read_bytes())
+        digest.update(b"\0")
+    return digest.hexdigest()
+
+
+def chapters_using_nav(book: Path) -> list[Path]:
+    return sorted(
+        p.resolve() for p in book.rglob("*.md")
+        if "_build" not in p.parts and USES_NAV.search(p.read_text(encoding="utf-8"))
+    )
+
+
+def main(root: Path, stage: Path) -> int:
+    stamp = stage / "inputs.sha256"
+    new = inputs_digest(root)
+    old = stamp.read_text().strip() if stamp.exists() else None
+    if old == new:
+        return 0
+    cache_dir = stage / ".jupyter_cache"
+    dropped = []
+    if old is not None and cache_dir.exists():
+        from jupyter_cache import get_cache
+
+        targets = {str(p) for p in chapters_using_nav(root / "book")}
+        cache = get_cache(cache_dir)
+        for record in cache.list_cache_records():
+            if str(Path(record.uri).resolve()) in targets:
+                cache.remove_cache(record.pk)
+                dropped.append(Path(record.uri).name)
+        shutil.rmtree(stage / "_build" / ".doctrees", ignore_errors=True)
+        print(
+            "==> nav/ or data/ changed: re-executing "
+            + (", ".join(sorted(dropped)) if dropped else "(no cached chapter)")
+        )
+    stage.mkdir(parents=True, exist_ok=True)
+    stamp.write_text(new + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(Path(sys.argv[1]).resolve(), Path(sys.argv[2]).resolve()))

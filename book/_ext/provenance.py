@@ -1,0 +1,139 @@
+"""Sphinx extension: provenance stamp and memo-style PDF for the re-issue.
+
+* Stamps the git commit of the sources and the build date on every HTML page
+  (footer) and on the PDF title page. ``SOURCE_DATE_EPOCH`` (seconds since the
+  epoch, the reproducible-builds convention) replaces the clock when set.
+  ``BOOK_GIT_COMMIT`` replaces ``git rev-parse`` when set (e.g. a tarball).
+* Gives the PDF a memo title page (memo number, date, author, addressee).
+* Drops code-cell sources from the LaTeX/PDF output: the HTML keeps them
+  behind toggles, the PDF reads as a memo.
+
+The stamp is injected at write time (``html-page-context`` and the LaTeX
+``maketitle`` element), so it never invalidates Sphinx's environment and an
+unchanged chapter is not re-read just because the clock moved.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import os
+import subprocess
+from pathlib import Path
+from typing import Any
+
+from docutils import nodes
+from sphinx.application import Sphinx
+from sphinx.config import Config
+from sphinx.transforms.post_transforms import SphinxPostTransform
+
+
+def _git(args: list[str], cwd: Path) -> str:
+    try:
+        out = subprocess.run(
+            ["git", *args], cwd=cwd, capture_output=True, text=True, check=True
+        )
+    except (OSError, subprocess.CalledProcessError):
+        return ""
+    return out.stdout.strip()
+
+
+def provenance(srcdir: Path) -> dict[str, str]:
+    """Commit, commit date and build date of the sources under ``srcdir``."""
+    commit = os.environ.get("BOOK_GIT_COMMIT", "").strip()
+    commit_date = ""
+    if not commit:
+        commit = _git(["rev-parse", "--short=12", "HEAD"], srcdir) or "unknown"
+        if commit != "unknown":
+            dirty = _git(["status", "--porcelain", "--untracked-files=no"], srcdir)
+            if dirty:
+                commit += "+modified"
+    if commit.split("+")[0] != "unknown":
+        commit_date = _git(
+            ["log", "-1", "--format=%cd", "--date=format:%Y-%m-%d", commit.split("+")[0]],
+            srcdir,
+        )
+    epoch = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
+    if epoch:
+        built = _dt.datetime.fromtimestamp(int(epoch), tz=_dt.timezone.utc)
+    else:
+        built = _dt.datetime.now(tz=_dt.timezone.utc)
+    return {
+        "commit": commit,
+        "commit_date": commit_date,
+        "build_date": built.strftime("%Y-%m-%d %H:%M UTC"),
+    }
+
+
+def _latex_escape(text: str) -> str:
+    for a, b in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"),
+                 ("_", r"\_"), ("#", r"\#"), ("$", r"\$"), ("+", r"{+}")):
+        text = text.replace(a, b)
+    return text
+
+
+def _on_config_inited(app: Sphinx, config: Config) -> None:
+    stamp = provenance(Path(app.srcdir))
+    app.provenance = stamp  # type: ignore[attr-defined]
+    esc = {k: _latex_escape(v) for k, v in stamp.items()}
+    memo = {k: _latex_escape(str(config[k])) for k in
+            ("memo_number", "memo_date", "memo_author", "memo_organisation", "memo_to")}
+    title = _latex_escape(str(config.project))
+    maketitle = rf"""
+\begin{{titlepage}}
+\centering
+{{\large Jet Propulsion Laboratory \par}}
+{{\large Interoffice Memorandum {memo['memo_number']} \par}}
+{{\large {memo['memo_date']} \par}}
+\vspace{{2.5cm}}
+{{\LARGE\bfseries {title} \par}}
+\vspace{{1.5cm}}
+{{\large {memo['memo_author']} \par}}
+{{\normalsize {memo['memo_organisation']} \par}}
+\vspace{{0.8cm}}
+{{\normalsize To: {memo['memo_to']} \par}}
+\vfill
+{{\normalsize Executable re-issue: every number computed from the sources at build time. \par}}
+\vspace{{0.3cm}}
+{{\small Sources: git commit \texttt{{{esc['commit']}}}%
+{(' of ' + esc['commit_date']) if esc['commit_date'] else ''} \par}}
+{{\small Built: {esc['build_date']} \par}}
+\end{{titlepage}}
+"""
+    elements = dict(config.latex_elements or {})
+    elements["maketitle"] = maketitle
+    elements.setdefault("papersize", "letterpaper")
+    elements.setdefault("pointsize", "11pt")
+    config.latex_elements = elements
+
+
+def _on_html_page_context(app: Sphinx, pagename: str, templatename: str,
+                          context: dict[str, Any], doctree: Any) -> None:
+    stamp = app.provenance  # type: ignore[attr-defined]
+    when = f" of {stamp['commit_date']}" if stamp["commit_date"] else ""
+    context["theme_extra_footer"] = (
+        '<p class="provenance">Memo '
+        f"{app.config.memo_number} re-issued from sources at git commit "
+        f'<code class="provenance-commit">{stamp["commit"]}</code>{when}; '
+        f'built <span class="provenance-date">{stamp["build_date"]}</span>.</p>'
+    )
+
+
+class RemoveCodeSourceForLatex(SphinxPostTransform):
+    """Remove code-cell sources (myst-nb ``cell_input`` containers) in LaTeX."""
+
+    default_priority = 150
+    formats = ("latex",)
+
+    def run(self, **kwargs: Any) -> None:
+        for node in list(self.document.findall(nodes.container)):
+            if node.get("nb_element") == "cell_code_source" or "cell_input" in node["classes"]:
+                node.parent.remove(node)
+
+
+def setup(app: Sphinx) -> dict[str, Any]:
+    for name in ("memo_number", "memo_date", "memo_author", "memo_organisation", "memo_to"):
+        app.add_config_value(name, "", "env")
+    app.connect("config-inited", _on_config_inited, priority=800)
+    app.connect("html-page-context", _on_html_page_context)
+    app.add_post_transform(RemoveCodeSourceForLatex)
+    return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}
