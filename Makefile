@@ -43,7 +43,7 @@ JB_FLAGS := -n -W --keep-going
 # Show what the build does (chapters executed, warnings, errors, the result)
 # and keep the full log in $(STAGE)/*.log. awk exits 0, so with pipefail the
 # recipe fails exactly when jupyter-book does.
-LOG_FILTER := awk '/Executing|Executed|WARNING|ERROR|Error|error|Traceback|Exception|build succeeded|build finished|Output written|^!|^l\.[0-9]/ { gsub(/\033\[[0-9;]*m/, ""); print "    " $$0; fflush() }'
+LOG_FILTER := awk '{ gsub(/\033\[[0-9;]*m/, "") } /NbParserConfig|MdParserConfig|IPKernelApp/ { next } /An error occurred while executing the following cell/ { show = 60 } show > 0 { show--; print "    " $$0; fflush(); next } /Executing|Executed|WARNING|ERROR|Error|Traceback|Exception|build succeeded|build finished|Output written|^!|^l\.[0-9]/ { print "    " $$0; fflush() }'
 
 APT_PACKAGES := $(shell grep -v '^\s*\#' apt.txt)
 SYSTEM_CMDS  := xelatex latexmk pdftoppm chromium
@@ -99,7 +99,7 @@ endef
 $(STAMPS)/html: $(INPUTS) | system-deps
 	$(check_inputs)
 	@echo "==> building HTML (executes changed chapters; errors and warnings fail the build)"
-	$(JB) $(JB_FLAGS) --builder html 2>&1 | tee $(STAGE)/html.log | $(LOG_FILTER)
+	@$(JB) $(JB_FLAGS) --builder html 2>&1 | tee $(STAGE)/html.log | $(LOG_FILTER)
 	@echo "==> publishing $(HTML_DIR)"
 	@rm -rf $(HTML_DIR).new $(HTML_DIR).old
 	@cp -a $(STAGE_OUT)/html $(HTML_DIR).new
@@ -110,7 +110,7 @@ $(STAMPS)/html: $(INPUTS) | system-deps
 $(PDF): $(INPUTS) | system-deps
 	$(check_inputs)
 	@echo "==> building PDF (LaTeX via xelatex; takes a minute)"
-	$(JB) $(JB_FLAGS) --builder pdflatex 2>&1 | tee $(STAGE)/pdf.log | $(LOG_FILTER)
+	@$(JB) $(JB_FLAGS) --builder pdflatex 2>&1 | tee $(STAGE)/pdf.log | $(LOG_FILTER)
 	@mkdir -p $(dir $@)
 	@cp $(STAGE_OUT)/latex/$(PDF_NAME) $@.tmp && mv $@.tmp $@
 

@@ -1,0 +1,242 @@
+"""The build pipeline itself, on a small copy of the project.
+
+A scratch copy of the repository gets a two-chapter table of contents
+(``uses_nav.md`` imports ``nav`` and reads ``data/``; ``plain.md`` does not),
+then the real Makefile is driven through the cases that matter to an analyst:
+
+* a good build publishes the site; a second ``make`` starts no Sphinx;
+* editing one chapter re-executes that chapter only;
+* editing ``data/`` re-executes the chapters that import ``nav`` only;
+* a broken cell or an unresolved reference fails HTML and PDF builds loudly,
+  naming the chapter and the error, and leaves the last good site in place.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+HEADER = """---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+"""
+
+USES_NAV = HEADER + """
+# Uses nav
+
+```{code-cell} ipython3
+from pathlib import Path
+import nav.data
+from myst_nb import glue
+A = nav.data.load(Path.cwd().parent / "data")
+glue("horizon", A.scenario.horizon_s / 3600.0, display=False)
+```
+
+The horizon is {glue:text}`horizon:.1f` h.
+"""
+
+PLAIN = HEADER + """
+# Plain
+
+```{code-cell} ipython3
+x = 6 * 7
+print("answer", x)
+```
+
+Some prose.
+"""
+
+TOC = """format: jb-book
+root: index
+chapters:
+  - file: uses_nav
+  - file: plain
+"""
+
+INDEX = """# Mini book
+
+```{tableofcontents}
+```
+"""
+
+
+def _have_tex() -> bool:
+    return shutil.which("xelatex") is not None and shutil.which("latexmk") is not None
+
+
+pytestmark = pytest.mark.skipif(
+    not (ROOT / ".venv" / "bin" / "jupyter-book").exists(),
+    reason="the locked environment (.venv) is not installed: run `make env`",
+)
+
+
+@pytest.fixture(scope="module")
+def project(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A copy of the repository whose book has two small chapters."""
+    dst = tmp_path_factory.mktemp("mini") / "repo"
+    dst.mkdir()
+    for name in ("Makefile", "_config.yml", "apt.txt", "pyproject.toml", "uv.lock"):
+        shutil.copy2(ROOT / name, dst / name)
+    for name in ("nav", "data"):
+        shutil.copytree(ROOT / name, dst / name, copy_function=shutil.copy2,
+                        ignore=shutil.ignore_patterns("__pycache__"))
+    (dst / "book" / "_ext").mkdir(parents=True)
+    for f in (ROOT / "book" / "_ext").glob("*.py"):
+        shutil.copy2(f, dst / "book" / "_ext" / f.name)
+    shutil.copy2(ROOT / "book" / "references.bib", dst / "book" / "references.bib")
+    (dst / "book" / "index.md").write_text(INDEX)
+    (dst / "book" / "uses_nav.md").write_text(USES_NAV)
+    (dst / "book" / "plain.md").write_text(PLAIN)
+    (dst / "_toc.yml").write_text(TOC)
+    os.symlink(ROOT / ".venv", dst / ".venv")
+    if (ROOT / ".tools").exists():
+        os.symlink(ROOT / ".tools", dst / ".tools")
+    subprocess.run(["git", "init", "-q"], cwd=dst, check=True)
+    return dst
+
+
+def make(project: Path, *targets: str) -> subprocess.CompletedProcess[str]:
+    env = {k: v for k, v in os.environ.items() if k not in ("MAKEFLAGS", "MAKELEVEL")}
+    return subprocess.run(["make", *targets], cwd=project, env=env,
+                          capture_output=True, text=True, timeout=900)
+
+
+def executed(result: subprocess.CompletedProcess[str]) -> set[str]:
+    """Chapters that jupyter-cache executed during a build (from its log lines)."""
+    names = set()
+    for line in (result.stdout + result.stderr).splitlines():
+        if "Executing notebook" in line:
+            names.add(Path(line.split(":")[0].strip().split()[-1]).stem)
+    return names
+
+
+def bump(path: Path) -> None:
+    """Make sure make sees ``path`` as newer than the last build's stamp."""
+    later = time.time() + 2
+    os.utime(path, (later, later))
+
+
+@pytest.fixture(scope="module")
+def first_build(project: Path) -> subprocess.CompletedProcess[str]:
+    result = make(project, "html")
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    return result
+
+
+def test_good_build_publishes_the_site(project: Path, first_build) -> None:
+    assert executed(first_build) == {"uses_nav", "plain"}
+    page = (project / "_build" / "html" / "uses_nav.html").read_text()
+    horizon = float((project / "data" / "scenario.toml").read_text()
+                    .split("horizon_h")[1].split("=")[1].split()[0])
+    assert f'<span class="pasted-text">{horizon:.1f}</span> h' in page
+
+
+def test_second_make_is_a_no_op(project: Path, first_build) -> None:
+    start = time.perf_counter()
+    result = make(project, "html")
+    elapsed = time.perf_counter() - start
+    assert result.returncode == 0
+    assert "==>" not in result.stdout, result.stdout
+    assert elapsed < 5.0  # generous bound for a loaded CI box; `make bench` measures it
+
+
+def test_editing_one_chapter_reexecutes_only_it(project: Path, first_build) -> None:
+    chapter = project / "book" / "plain.md"
+    chapter.write_text(chapter.read_text().replace("6 * 7", "6 * 8"))
+    bump(chapter)
+    result = make(project, "html")
+    assert result.returncode == 0, result.stdout[-3000:]
+    assert executed(result) == {"plain"}
+    assert "answer 48" in (project / "_build" / "html" / "plain.html").read_text()
+
+
+def test_prose_edit_executes_nothing(project: Path, first_build) -> None:
+    chapter = project / "book" / "plain.md"
+    chapter.write_text(chapter.read_text() + "\nOne more sentence.\n")
+    bump(chapter)
+    result = make(project, "html")
+    assert result.returncode == 0, result.stdout[-3000:]
+    assert executed(result) == set()
+    assert "One more sentence." in (project / "_build" / "html" / "plain.html").read_text()
+
+
+def test_editing_data_reexecutes_the_chapters_that_use_nav(project: Path, first_build) -> None:
+    scenario = project / "data" / "scenario.toml"
+    text = scenario.read_text()
+    old = text.split("horizon_h")[1].split("=")[1].split()[0]
+    scenario.write_text(text.replace(f"horizon_h = {old}", "horizon_h = 31.5"))
+    bump(scenario)
+    result = make(project, "html")
+    assert result.returncode == 0, result.stdout[-3000:]
+    assert executed(result) == {"uses_nav"}
+    page = (project / "_build" / "html" / "uses_nav.html").read_text()
+    assert '<span class="pasted-text">31.5</span> h' in page
+
+
+def test_editing_nav_reexecutes_the_chapters_that_use_nav(project: Path, first_build) -> None:
+    module = project / "nav" / "__init__.py"
+    module.write_text(module.read_text() + "\n# touched by test_pipeline\n")
+    bump(module)
+    result = make(project, "html")
+    assert result.returncode == 0, result.stdout[-3000:]
+    assert executed(result) == {"uses_nav"}
+
+
+@pytest.fixture()
+def broken(project: Path, first_build):
+    chapter = project / "book" / "plain.md"
+    good = chapter.read_text()
+    chapter.write_text(good.replace("x = 6 * ", "x = 1 / 0 * "))
+    bump(chapter)
+    yield project
+    chapter.write_text(good)
+    bump(chapter)
+
+
+def test_broken_cell_fails_the_html_build_and_keeps_the_last_good_site(broken: Path) -> None:
+    site = broken / "_build" / "html" / "plain.html"
+    before = site.read_bytes()
+    result = make(broken, "html")
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert "plain.md" in output and "ZeroDivisionError" in output, output[-3000:]
+    assert "x = 1 / 0 * 8" in output  # the failing cell is shown
+    assert site.read_bytes() == before
+
+
+@pytest.mark.skipif(not _have_tex(), reason="no TeX: run `make system-deps`")
+def test_broken_cell_fails_the_pdf_build(broken: Path) -> None:
+    result = make(broken, "pdf")
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert "plain" in output and "ZeroDivisionError" in output, output[-3000:]
+    assert not (broken / "_build" / "pdf" / "em-3455-00-005.pdf").exists()
+
+
+def test_unresolved_reference_is_an_error(project: Path, first_build) -> None:
+    chapter = project / "book" / "plain.md"
+    good = chapter.read_text()
+    chapter.write_text(good + "\nSee {numref}`fig-does-not-exist`.\n")
+    bump(chapter)
+    try:
+        result = make(project, "html")
+        output = result.stdout + result.stderr
+        assert result.returncode != 0
+        assert "fig-does-not-exist" in output, output[-3000:]
+    finally:
+        chapter.write_text(good)
+        bump(chapter)
