@@ -50,13 +50,20 @@ SYSTEM_CMDS  := xelatex latexmk pdftoppm chromium
 
 .PHONY: all html pdf test bench check-repro clean distclean help env system-deps
 
-all: html pdf ## build the HTML site and the PDF (default)
+# One build at a time per checkout (flock): two builds sharing _build/stage
+# would corrupt each other.
+LOCKED := mkdir -p _build && flock _build/.lock $(MAKE)
+
+all: ## build the HTML site and the PDF (default)
+	@$(LOCKED) $(STAMPS)/html $(PDF)
 	@echo "HTML: $(HTML_DIR)/index.html"
 	@echo "PDF:  $(PDF)"
 
-html: $(STAMPS)/html ## build the HTML site into _build/html
+html: ## build the HTML site into _build/html
+	@$(LOCKED) $(STAMPS)/html
 
-pdf: $(PDF) ## build the PDF into _build/pdf
+pdf: ## build the PDF into _build/pdf
+	@$(LOCKED) $(PDF)
 
 help: ## list the targets
 	@grep -hE '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 14

@@ -7,6 +7,9 @@
 * Gives the PDF a memo title page (memo number, date, author, addressee).
 * Drops code-cell sources from the LaTeX/PDF output: the HTML keeps them
   behind toggles, the PDF reads as a memo.
+* In the PDF, the bibliography of the ``references`` page becomes the
+  unnumbered closing chapter "References" (LaTeX sets it as its own chapter
+  anyway; without this the page would leave an empty numbered chapter).
 
 The stamp is injected at write time (``html-page-context`` and the LaTeX
 ``maketitle`` element), so it never invalidates Sphinx's environment and an
@@ -22,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from docutils import nodes
+from sphinx import addnodes
 from sphinx.application import Sphinx
 from sphinx.config import Config
 from sphinx.transforms.post_transforms import SphinxPostTransform
@@ -101,6 +105,9 @@ def _on_config_inited(app: Sphinx, config: Config) -> None:
 """
     elements = dict(config.latex_elements or {})
     elements["maketitle"] = maketitle
+    elements["preamble"] = (elements.get("preamble", "") + r"""
+\addto\captionsenglish{\renewcommand{\bibname}{References}}
+""")
     elements.setdefault("papersize", "letterpaper")
     elements.setdefault("pointsize", "11pt")
     config.latex_elements = elements
@@ -130,10 +137,26 @@ class RemoveCodeSourceForLatex(SphinxPostTransform):
                 node.parent.remove(node)
 
 
+class UnwrapReferencesChapterForLatex(SphinxPostTransform):
+    """Drop the heading of the ``references`` page in LaTeX (see module doc)."""
+
+    default_priority = 160
+    formats = ("latex",)
+
+    def run(self, **kwargs: Any) -> None:
+        for start in list(self.document.findall(addnodes.start_of_file)):
+            if start.get("docname") != "references":
+                continue
+            for section in [c for c in start.children if isinstance(c, nodes.section)]:
+                body = [c for c in section.children if not isinstance(c, nodes.title)]
+                section.replace_self(body)
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     for name in ("memo_number", "memo_date", "memo_author", "memo_organisation", "memo_to"):
         app.add_config_value(name, "", "env")
     app.connect("config-inited", _on_config_inited, priority=800)
     app.connect("html-page-context", _on_html_page_context)
     app.add_post_transform(RemoveCodeSourceForLatex)
+    app.add_post_transform(UnwrapReferencesChapterForLatex)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}
