@@ -1,0 +1,57 @@
+"""Command line: ``python -m nav report [--json] [--data DIR] [--hours H]``.
+
+Bad input data prints one line ``error: <file>: <field>: <what>`` on stderr and
+exits with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+
+from . import units
+from .data import DEFAULT_DATA_DIR, DataError, load
+from .report import format_report, horizon_results
+
+
+def _hours(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+    return value
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m nav", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    rep = sub.add_parser("report", help="results at the scenario horizon")
+    rep.add_argument("--json", action="store_true", help="print machine-readable JSON")
+    rep.add_argument("--data", default=str(DEFAULT_DATA_DIR), help="data directory (default: %(default)s)")
+    rep.add_argument("--hours", type=_hours, default=None, help="time after separation (h); default: the scenario horizon")
+    args = parser.parse_args(argv)
+
+    try:
+        assumptions = load(args.data)
+    except DataError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    t_s = None if args.hours is None else args.hours * units.HOUR
+    results = horizon_results(assumptions, t_s)
+    text = json.dumps(results, indent=2) if args.json else format_report(results)
+    try:
+        print(text)
+        sys.stdout.flush()
+    except BrokenPipeError:  # e.g. piped into `head`: exit quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
