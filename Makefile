@@ -107,6 +107,7 @@ $(STAMPS)/html: $(INPUTS) | system-deps
 	$(check_inputs)
 	@echo "==> building HTML (executes changed chapters; errors and warnings fail the build)"
 	@$(JB) $(JB_FLAGS) --builder html 2>&1 | tee $(STAGE)/html.log | $(LOG_FILTER)
+	@$(PY) book/_ext/cache_sync.py $(CURDIR) $(STAGE) --verify
 	@echo "==> publishing $(HTML_DIR)"
 	@rm -rf $(HTML_DIR).new $(HTML_DIR).old
 	@cp -a $(STAGE_OUT)/html $(HTML_DIR).new
@@ -118,6 +119,7 @@ $(PDF): $(INPUTS) | system-deps
 	$(check_inputs)
 	@echo "==> building PDF (LaTeX via xelatex; takes a minute)"
 	@$(JB) $(JB_FLAGS) --builder pdflatex 2>&1 | tee $(STAGE)/pdf.log | $(LOG_FILTER)
+	@$(PY) book/_ext/cache_sync.py $(CURDIR) $(STAGE) --verify
 	@mkdir -p $(dir $@)
 	@cp $(STAGE_OUT)/latex/$(PDF_NAME) $@.tmp && mv $@.tmp $@
 

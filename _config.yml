@@ -73,6 +73,8 @@ sphinx:
     bibtex_default_style: plain
     nb_execution_raise_on_error: true
     nb_merge_streams: true
+    # text/markdown outputs (nav.tables.myst_table) are parsed as MyST
+    nb_render_markdown_format: myst
     html_show_copyright: false
     html_show_sphinx: false
     html_last_updated_fmt: ""

@@ -8,7 +8,12 @@ runs this script before every build: when the digest of ``nav/`` and
 cached executions of the chapters that import ``nav`` and the Sphinx
 environment, so those chapters (and only those) are executed again.
 
-Usage: python book/_ext/cache_sync.py ROOT STAGE
+After a build, ``--verify`` checks that ``nav/`` and ``data/`` did not change
+while it ran: if they did, the executed chapters may mix old and new numbers,
+so the digest record is dropped (the next build re-executes them) and the
+build fails instead of publishing.
+
+Usage: python book/_ext/cache_sync.py ROOT STAGE [--verify]
 """
 
 from __future__ import annotations
@@ -52,7 +57,7 @@ def main(root: Path, stage: Path) -> int:
         return 0
     cache_dir = stage / ".jupyter_cache"
     dropped = []
-    if old is not None and cache_dir.exists():
+    if cache_dir.exists():
         from jupyter_cache import get_cache
 
         targets = {str(p) for p in chapters_using_nav(root / "book")}
@@ -71,5 +76,20 @@ def main(root: Path, stage: Path) -> int:
     return 0
 
 
+def verify(root: Path, stage: Path) -> int:
+    stamp = stage / "inputs.sha256"
+    recorded = stamp.read_text().strip() if stamp.exists() else None
+    if recorded == inputs_digest(root):
+        return 0
+    stamp.unlink(missing_ok=True)
+    print(
+        "error: nav/ or data/ changed while the book was building; "
+        "nothing was published, run make again",
+        file=sys.stderr,
+    )
+    return 1
+
+
 if __name__ == "__main__":
-    sys.exit(main(Path(sys.argv[1]).resolve(), Path(sys.argv[2]).resolve()))
+    root, stage = Path(sys.argv[1]).resolve(), Path(sys.argv[2]).resolve()
+    sys.exit(verify(root, stage) if "--verify" in sys.argv[3:] else main(root, stage))
