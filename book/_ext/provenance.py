@@ -98,8 +98,7 @@ def _on_config_inited(app: Sphinx, config: Config) -> None:
 \vfill
 {{\normalsize Executable re-issue: every number computed from the sources at build time. \par}}
 \vspace{{0.3cm}}
-{{\small Sources: git commit \texttt{{{esc['commit']}}}%
-{(' of ' + esc['commit_date']) if esc['commit_date'] else ''} \par}}
+{{\small Sources: git commit \texttt{{{esc['commit']}}}{(' of ' + esc['commit_date']) if esc['commit_date'] else ''} \par}}
 {{\small Built: {esc['build_date']} \par}}
 \end{{titlepage}}
 """
@@ -123,6 +122,14 @@ def _on_html_page_context(app: Sphinx, pagename: str, templatename: str,
         f'<code class="provenance-commit">{stamp["commit"]}</code>{when}; '
         f'built <span class="provenance-date">{stamp["build_date"]}</span>.</p>'
     )
+    # Thebe (live code via Binder) is off, but sphinx-thebe still injects its
+    # loader twice (a JavaScript redeclaration error on every page) and with
+    # it a CDN address: drop both, the site stays fully offline.
+    context["script_files"] = [
+        js for js in context.get("script_files", [])
+        if "THEBE_JS_URL" not in getattr(js, "attributes", {}).get("body", "")
+        and not str(getattr(js, "filename", "") or "").endswith("sphinx-thebe.js")
+    ]
 
 
 class RemoveCodeSourceForLatex(SphinxPostTransform):

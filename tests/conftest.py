@@ -1,0 +1,36 @@
+"""Make the repository root importable (``nav`` is not an installed package),
+and the shared fixtures of the reader-level checks (built site, built PDF)."""
+
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+HTML_DIR = ROOT / "_build" / "html"
+PDF_PATH = ROOT / "_build" / "pdf" / "em-3455-00-005.pdf"
+
+
+@pytest.fixture(scope="session")
+def repo_root() -> Path:
+    """The repository root."""
+    return ROOT
+
+
+@pytest.fixture(scope="session")
+def html_dir() -> Path:
+    """The published HTML site; skips the test when it has not been built."""
+    if not (HTML_DIR / "index.html").is_file():
+        pytest.skip(f"no built site ({HTML_DIR.relative_to(ROOT)}/index.html): run `make html` first")
+    return HTML_DIR
+
+
+@pytest.fixture(scope="session")
+def pdf_path() -> Path:
+    """The published PDF; skips the test when it has not been built."""
+    if not PDF_PATH.is_file():
+        pytest.skip(f"no built PDF ({PDF_PATH.relative_to(ROOT)}): run `make pdf` first")
+    return PDF_PATH
