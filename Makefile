@@ -38,7 +38,7 @@ export PYTHONPATH := $(CURDIR)
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-JB       := $(VENV)/bin/jupyter-book build book --config $(CURDIR)/_config.yml --toc $(CURDIR)/_toc.yml --path-output $(STAGE)
+JB       := $(PY) book/_ext/jb.py build book --config $(CURDIR)/_config.yml --toc $(CURDIR)/_toc.yml --path-output $(STAGE)
 JB_FLAGS := -n -W --keep-going
 # Show what the build does (chapters executed, warnings, errors, the result)
 # and keep the full log in $(STAGE)/*.log. awk exits 0, so with pipefail the

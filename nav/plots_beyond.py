@@ -1,0 +1,296 @@
+"""Figures of chapters 5-9 (beyond the memo). Each function is pure: it takes
+computed results (``nav.analysis``) and returns a matplotlib Figure; nothing is
+shown or saved. Time axes are in hours, log-scaled where the range spans decades.
+"""
+
+from __future__ import annotations
+
+from typing import Iterable, Sequence
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib import colors as mcolors
+from matplotlib import ticker
+from matplotlib.figure import Figure
+
+from . import units
+from .analysis import Comparison, Grid, MonteCarloCheck
+
+LINESTYLES = ("-", "--", ":", "-.")
+HOUR = units.HOUR
+
+
+def _color(i: int) -> str:
+    return f"C{i % 10}"
+
+
+def _log_time_axis(ax, label: bool = True) -> None:
+    ax.set_xscale("log")
+    if label:
+        ax.set_xlabel("time since separation [h]")
+    ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+
+
+# --------------------------------------------------------------------------
+# Chapter 5
+# --------------------------------------------------------------------------
+def _binned_max(t: np.ndarray, y: np.ndarray, bins: int) -> tuple[np.ndarray, np.ndarray]:
+    """Largest y in each of ``bins`` log-spaced bins of t > 0 (bin centres, maxima)."""
+    m = t > 0
+    t, y = t[m], y[m]
+    edges = np.geomspace(t[0], t[-1] * (1 + 1e-12), bins + 1)
+    idx = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, bins - 1)
+    centres = np.sqrt(edges[:-1] * edges[1:])
+    out = np.full(bins, np.nan)
+    for k in range(bins):
+        sel = idx == k
+        if sel.any():
+            out[k] = y[sel].max()
+    keep = np.isfinite(out)
+    return centres[keep], out[keep]
+
+
+def _short(label: str) -> str:
+    return label.split(" (")[0]
+
+
+def relative_discrepancy(
+    attitude: dict[str, Comparison], translation: dict[str, Comparison], floor: float, bins: int = 24
+) -> Figure:
+    """Largest |closed form / Van Loan - 1| in each of ``bins`` log-spaced time
+    bins (log-log), attitude per gyro and position / velocity per axis;
+    values below ``floor`` are drawn at it."""
+    fig, ax = plt.subplots(figsize=(7.0, 4.0))
+    for i, c in enumerate(attitude.values()):
+        x, y = _binned_max(c.t, np.abs(c.rel), bins)
+        ax.plot(x / HOUR, np.maximum(y, floor), color=_color(i), lw=1.4, marker="o", ms=3,
+                label=f"attitude, {_short(c.label)}")
+    n = len(attitude)
+    for j, (key, c) in enumerate(translation.items()):
+        x, y = _binned_max(c.t, np.abs(c.rel), bins)
+        pos = key.startswith("position")
+        ax.plot(x / HOUR, np.maximum(y, floor), color=_color(n + j % 3), ls="--" if pos else ":",
+                marker="s" if pos else "^", ms=3, lw=1.0, label=c.label)
+    ax.axhline(floor, color="0.4", lw=0.8)
+    ax.set_yscale("log")
+    _log_time_axis(ax)
+    ax.set_ylabel("largest |closed form / Van Loan − 1|")
+    ax.legend(fontsize=7.5, ncol=2, loc="upper left")
+    ax.set_ylim(floor / 3, None)
+    fig.tight_layout()
+    return fig
+
+
+def monte_carlo_bands(
+    checks: dict[str, MonteCarloCheck],
+    groups: Sequence[tuple[str, Sequence[str], float, str]],
+) -> Figure:
+    """Monte Carlo sample sigmas against the closed-form sigmas.
+
+    ``groups`` = (title, keys of ``checks``, scale, unit): one column each.
+    Top row: closed-form 1-sigma (lines) and Monte Carlo sample sigma (dots)
+    divided by ``scale``; bottom row: sample sigma / closed-form sigma with the
+    chi-square confidence band of the sample."""
+    ncol = len(groups)
+    fig, axes = plt.subplots(2, ncol, figsize=(7.2, 5.2), sharex=True, squeeze=False,
+                             gridspec_kw={"height_ratios": [1.6, 1.0]})
+    for j, (title, keys, scale, unit) in enumerate(groups):
+        top, bot = axes[0, j], axes[1, j]
+        for i, k in enumerate(keys):
+            c = checks[k]
+            th = c.t / HOUR
+            col = _color(i)
+            top.plot(th, np.sqrt(c.closed) / scale, color=col, lw=1.2, label=_short(c.label))
+            stride = max(1, th.size // 40)
+            top.plot(th[::stride], np.sqrt(c.mc[::stride]) / scale, "o", ms=2.2, color=col)
+            s = np.sqrt(c.closed)
+            bot.fill_between(th, np.sqrt(c.lower) / s, np.sqrt(c.upper) / s, color=col, alpha=0.18, lw=0)
+            bot.plot(th, c.sigma_ratio, color=col, lw=0.8)
+        top.set_yscale("log")
+        top.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+        top.yaxis.set_minor_formatter(ticker.NullFormatter())
+        top.set_title(title, fontsize=9.5)
+        top.set_ylabel(f"1-sigma [{unit}]")
+        top.legend(fontsize=6.5, loc="upper left")
+        bot.axhline(1.0, color="0.3", lw=0.8)
+        bot.set_ylabel("MC σ / closed-form σ")
+        _log_time_axis(bot)
+        top.set_xscale("log")
+    fig.tight_layout()
+    return fig
+
+
+# --------------------------------------------------------------------------
+# Chapter 7
+# --------------------------------------------------------------------------
+def share_vs_time(
+    t_s: np.ndarray,
+    panels: Sequence[tuple[str, dict[str, np.ndarray]]],
+    labels: dict[str, str],
+    horizon_h: float,
+) -> Figure:
+    """Stacked share of each variance term vs time (log t), one panel each.
+
+    ``panels`` = (title, {term: share array over t_s}); ``labels`` maps a term
+    to its legend text (mathtext)."""
+    n = len(panels)
+    ncol = min(n, 3)
+    nrow = int(np.ceil(n / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(7.2, 2.9 * nrow + 0.9), sharey=True, squeeze=False)
+    m = t_s > 0
+    th = t_s[m] / HOUR
+    terms = list(panels[0][1])
+    for idx, (title, shares) in enumerate(panels):
+        ax = axes[idx // ncol, idx % ncol]
+        ax.stackplot(th, *[100.0 * np.asarray(shares[k])[m] for k in terms],
+                     colors=[_color(i) for i in range(len(terms))], alpha=0.85, lw=0)
+        ax.axvline(horizon_h, color="k", lw=0.8, ls="--")
+        ax.set_title(title, fontsize=9)
+        ax.set_ylim(0, 100)
+        ax.set_xlim(th[0], th[-1])
+        _log_time_axis(ax)
+        if idx % ncol == 0:
+            ax.set_ylabel("share of the variance [%]")
+        ax.grid(False)
+    for idx in range(n, nrow * ncol):
+        axes[idx // ncol, idx % ncol].set_visible(False)
+    handles = [plt.Rectangle((0, 0), 1, 1, color=_color(i), alpha=0.85) for i in range(len(terms))]
+    fig.legend(handles, [labels[k] for k in terms], loc="lower center", ncol=3, fontsize=7.5,
+               frameon=False)
+    fig.tight_layout(rect=(0, 0.13 if nrow == 1 else 0.08, 1, 1))
+    return fig
+
+
+def horizon_bars(
+    names: Sequence[str],
+    shares: Sequence[dict[str, float]],
+    labels: dict[str, str],
+    sigmas: Sequence[float],
+    sigma_unit: str,
+) -> Figure:
+    """Horizontal stacked bars: the share of each term at the horizon, one bar
+    per case (gyro or axis), annotated with the total 1-sigma."""
+    terms = list(shares[0])
+    fig, ax = plt.subplots(figsize=(7.0, 0.55 * len(names) + 1.6))
+    y = np.arange(len(names))[::-1]
+    left = np.zeros(len(names))
+    for i, k in enumerate(terms):
+        w = np.array([100.0 * s[k] for s in shares])
+        ax.barh(y, w, left=left, color=_color(i), label=labels[k], height=0.6)
+        left += w
+    for yi, s in zip(y, sigmas):
+        ax.text(101, yi, f"σ = {s:.3g} {sigma_unit}", va="center", fontsize=8)
+    ax.set_yticks(y, names, fontsize=8)
+    ax.set_xlim(0, 125)
+    ax.set_xticks([0, 20, 40, 60, 80, 100])
+    ax.set_xlabel("share of the variance at the horizon [%]")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.32), ncol=3, fontsize=7.5)
+    ax.grid(axis="y", visible=False)
+    fig.tight_layout()
+    return fig
+
+
+# --------------------------------------------------------------------------
+# Chapter 8
+# --------------------------------------------------------------------------
+def _levels(z: np.ndarray) -> np.ndarray:
+    """1-2-5 levels per decade covering [min z, max z]."""
+    lo, hi = float(np.min(z)), float(np.max(z))
+    levels = []
+    for d in range(int(np.floor(np.log10(lo))) - 1, int(np.ceil(np.log10(hi))) + 1):
+        levels += [m * 10.0**d for m in (1.0, 2.0, 5.0)]
+    levels = np.array(levels)
+    first = levels[levels <= lo].max()
+    last = levels[levels >= hi].min()
+    return levels[(levels >= first) & (levels <= last)]
+
+
+def trade_contours(
+    grid: Grid,
+    scale: float,
+    unit: str,
+    xlabel: str,
+    ylabel: str,
+    points: Iterable[tuple[str, float, float]],
+    title: str,
+) -> Figure:
+    """Filled log-spaced contours of ``grid.z / scale`` over log x, log y with
+    labelled ``points`` (name, x, y)."""
+    z = grid.z / scale
+    lev = _levels(z)
+    fig, ax = plt.subplots(figsize=(7.0, 5.0))
+    cs = ax.contourf(grid.x, grid.y, z, levels=lev, norm=mcolors.LogNorm(), cmap="viridis")
+    cl = ax.contour(grid.x, grid.y, z, levels=lev[1:-1], colors="white", linewidths=0.6)
+    ax.clabel(cl, fmt=lambda v: f"{v:g}", fontsize=7)
+    cb = fig.colorbar(cs, ax=ax)
+    cb.set_label(f"1-sigma [{unit}]")
+    cb.set_ticks(lev)
+    cb.ax.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    cb.ax.yaxis.set_minor_formatter(ticker.NullFormatter())
+    for i, (name, px, py) in enumerate(points):
+        ax.plot(px, py, marker="o", ms=7, mfc="white", mec="k", ls="none")
+        ax.annotate(name, (px, py), xytext=(6, 6), textcoords="offset points", fontsize=8,
+                    color="black", bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.8})
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9.5)
+    ax.grid(False)
+    fig.tight_layout()
+    return fig
+
+
+def horizon_growth(
+    t_s: np.ndarray,
+    curves: Sequence[tuple[str, np.ndarray]],
+    unit: str,
+    horizons_h: Sequence[float],
+    title: str,
+) -> Figure:
+    """1-sigma curves vs time (log-log) with the trade horizons marked."""
+    fig, ax = plt.subplots(figsize=(7.0, 3.6))
+    m = t_s > 0
+    for i, (name, y) in enumerate(curves):
+        ax.plot(t_s[m] / HOUR, np.asarray(y)[m], color=_color(i), lw=1.3, label=name)
+    for h in horizons_h:
+        ax.axvline(h, color="0.5", lw=0.7, ls="--")
+    ax.set_yscale("log")
+    _log_time_axis(ax)
+    ax.set_ylabel(f"1-sigma [{unit}]")
+    ax.set_title(title, fontsize=9.5)
+    ax.legend(fontsize=7.5)
+    fig.tight_layout()
+    return fig
+
+
+# --------------------------------------------------------------------------
+# Chapter 9
+# --------------------------------------------------------------------------
+def allan_readings(
+    tau_s: np.ndarray,
+    curves: Sequence[tuple[str, np.ndarray]],
+    spec: tuple[str, float, float],
+    title: str,
+    marks: Sequence[tuple[str, float]] = (),
+) -> Figure:
+    """Allan deviation (deg/h) vs averaging time (s) of each reading; ``spec``
+    = (label, tau, value) is the datasheet point; ``marks`` = (label, tau)
+    vertical reference lines."""
+    fig, ax = plt.subplots(figsize=(7.0, 4.2))
+    for i, (name, y) in enumerate(curves):
+        ax.plot(tau_s, y, color=_color(i), ls=LINESTYLES[i % len(LINESTYLES)], lw=1.3, label=name)
+    label, tx, ty = spec
+    ax.plot(tx, ty, "k*", ms=10, label=label)
+    for text, x in marks:
+        ax.axvline(x, color="0.4", lw=0.8, ls="--")
+        ax.annotate(text, (x, 0.97), xycoords=("data", "axes fraction"), xytext=(-4, 0),
+                    textcoords="offset points", ha="right", va="top", fontsize=7.5, color="0.3")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("averaging time τ [s]")
+    ax.set_ylabel("Allan deviation [deg/h]")
+    ax.set_title(title, fontsize=9.5)
+    ax.legend(fontsize=7.5)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,625 @@
+"""nav.analysis (chapters 5-10) against independent oracles.
+
+Oracles are hand arithmetic from the numbers the memo prints (typed here from
+the memo, never taken from the code under test), limits and identities, and
+independent numerical methods (a hand-written discrete Riccati iteration,
+quadrature of the Allan-variance integral). Every erratum of chapter 6 has a
+test that recomputes it this way.
+"""
+
+import math
+
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+
+from nav import analysis as an  # noqa: E402
+from nav import data, units  # noqa: E402
+
+HOUR = 3600.0
+T30 = 30 * HOUR
+DEG = math.pi / 180
+G0 = 9.80665
+
+# memo section 2.1, as printed
+HONEYWELL_ARW, HONEYWELL_BIAS = 0.025 / 3, 0.05 / 3  # deg/sqrt(h), deg/h
+LITTON_ARW, LITTON_BIAS = 0.0007, 0.003
+PRINTED_Q1 = {"mimu": 5.8761e-12, "ln100s": 4.1462e-14}
+PRINTED_Q2 = {"mimu": 1.8138e-18, "ln100s": 5.8761e-20}
+PRINTED_ACCEL_Q2 = 1.124e-14
+NEA, TRACKER_BIAS, DELTA = 333e-6, 333e-6, 0.5
+NEA_SECTION_2_3 = 300e-6
+ACCEL_STAB_MG = 0.181 / 3
+READ_NOISE, FS = 0.003 / 3, 200.0
+QUANT, WINDOW = 0.0027, 60.0
+
+# eq. (2.3) as printed (km, km/s)
+P_MEMO = np.array(
+    [
+        [3.9290e-001, -5.0078e-002, -1.0918e-001, -1.6848e-004, -1.9538e-004, -2.7377e-005],
+        [-5.0078e-002, 6.7331e-001, 1.0764e000, -2.2722e-004, 7.8888e-004, 2.3855e-004],
+        [-1.0918e-001, 1.0764e000, 1.7653e000, -3.5091e-004, 1.2978e-003, 3.7458e-004],
+        [-1.6848e-004, -2.2722e-004, -3.5091e-004, 1.6506e-007, -2.0206e-007, -7.5660e-008],
+        [-1.9538e-004, 7.8888e-004, 1.2978e-003, -2.0206e-007, 9.8884e-007, 2.7819e-007],
+        [-2.7377e-005, 2.3855e-004, 3.7458e-004, -7.5660e-008, 2.7819e-007, 8.6098e-008],
+    ]
+)
+
+
+def hand_q1(arw_deg_sqrt_h):
+    return (arw_deg_sqrt_h * DEG / 60.0) ** 2
+
+
+def hand_q2(bias_deg_h, interval_s=HOUR):
+    return (bias_deg_h * DEG / 3600.0) ** 2 / interval_s
+
+
+HAND_ACCEL_Q2 = (ACCEL_STAB_MG * 1e-3 * G0) ** 2 / (365.25 * 86400)
+HAND_C33 = (QUANT / WINDOW) ** 2
+HAND_Q0 = READ_NOISE**2 / FS
+HAND_R = DELTA * NEA**2
+
+
+def hand_attitude_variance(t, q1, q2, r, b):
+    """Eqs. (1.1)-(1.5) written out."""
+    ell = math.sqrt(q1 + 2 * math.sqrt(r * q2))
+    p11, p12, p22 = math.sqrt(r) * ell, math.sqrt(r * q2), math.sqrt(q2) * ell
+    return q2 / 3 * t**3 + p22 * t**2 + (2 * p12 + q1) * t + p11 + b**2
+
+
+def hand_position_variance(axis, t, q2=HAND_ACCEL_Q2, c33=HAND_C33, q0=HAND_Q0):
+    """Eq. (1.6) per axis with c11, c12, c22 from the printed P (m^2 ...)."""
+    c11, c12, c22 = (P_MEMO[axis, axis] * 1e6, P_MEMO[axis, axis + 3] * 1e6, P_MEMO[axis + 3, axis + 3] * 1e6)
+    return q2 * t**5 / 20 + c33 * t**4 / 4 + c22 * t**2 + (2 * c12 + q0) * t + c11
+
+
+@pytest.fixture(scope="module")
+def A():
+    return data.load()
+
+
+@pytest.fixture(scope="module")
+def E(A):
+    return {e.key: e for e in an.errata(A)}
+
+
+@pytest.fixture(scope="module")
+def N(A):
+    return {e.key: e for e in an.reading_notes(A)}
+
+
+# ==========================================================================
+# errata (chapter 6): one test each, by hand from the printed numbers
+# ==========================================================================
+def test_errata_list_is_complete(E):
+    assert set(E) == {
+        "gyro_q2_interval_mimu", "gyro_q2_interval_ln100s", "gyro_q2_digits_mimu", "accel_q2", "micro_g",
+        "star_tracker_nea", "p_units", "p_indefinite", "velocity_block", "velocity_formula", "figure_3_4",
+        "accel_bias_vs_stability", "section4_count",
+    }
+    for e in E.values():
+        assert e.location and e.subject and e.printed and e.computed and e.explanation
+
+
+@pytest.mark.parametrize("key,bias", [("mimu", HONEYWELL_BIAS), ("ln100s", LITTON_BIAS)])
+def test_erratum_gyro_q2_needs_one_hour(E, key, bias):
+    """(deg/h -> rad/s)^2 is rad^2/s^2; the printed rad^2/s^3 implies dividing by 3600 s."""
+    sb2 = (bias * math.pi / 180 / 3600) ** 2
+    implied = sb2 / PRINTED_Q2[key]
+    assert implied == pytest.approx(3600.0, rel=2e-4)
+    e = E[f"gyro_q2_interval_{key}"]
+    assert e.values["sigma_b2"] == pytest.approx(sb2, rel=1e-12)
+    assert e.values["implied_T_s"] == pytest.approx(implied, rel=1e-12)
+    assert e.rel_diff is None
+
+
+def test_erratum_honeywell_q2_fifth_digit(E):
+    q2 = ((0.05 / 3) * math.pi / 180 / 3600) ** 2 / 3600
+    assert f"{q2:.4e}" == "1.8136e-18"
+    assert f"{q2:.3e}" == f"{1.8138e-18:.3e}"
+    e = E["gyro_q2_digits_mimu"]
+    assert e.rel_diff == pytest.approx(1.8138e-18 / q2 - 1, rel=1e-9)
+    assert e.rel_diff == pytest.approx(1.03e-4, abs=0.01e-4)
+    # the Litton print has no slip
+    assert f"{hand_q2(LITTON_BIAS):.4e}" == "5.8761e-20"
+
+
+def test_erratum_accel_q2_conventions(E):
+    standard = (0.181 / 3 * 1e-3 * 9.80665) ** 2 / (365.25 * 86400)
+    memo = (0.181 / 3 * 1e-3 * 9.8) ** 2 / (12 * 30 * 86400)
+    assert f"{standard:.3e}" == "1.109e-14"
+    assert f"{memo:.4e}" == "1.1240e-14"
+    e = E["accel_q2"]
+    assert e.rel_diff == pytest.approx(1.124e-14 / standard - 1, rel=1e-9)
+    assert e.rel_diff == pytest.approx(0.0132, abs=5e-4)
+    assert e.values["q2_memo_convention"] == pytest.approx(memo, rel=1e-12)
+    assert e.values["q2_g0_30day"] == pytest.approx((0.181 / 3 * 1e-3 * 9.80665) ** 2 / (360 * 86400), rel=1e-12)
+
+
+def test_erratum_micro_g(E):
+    a = math.sqrt((0.0027 / 60) ** 2)
+    assert a == pytest.approx(4.5e-5, rel=1e-12)
+    ug = a / 9.80665e-6
+    assert ug == pytest.approx(4.5887, abs=1e-4)
+    e = E["micro_g"]
+    assert e.rel_diff == pytest.approx(4.5 / ug - 1, rel=1e-9)
+    assert e.values["implied_g"] == pytest.approx(10.0, rel=1e-12)  # 4.5e-5 / (4.5 * 1e-6)
+
+
+def test_erratum_star_tracker_nea(A, E):
+    e = E["star_tracker_nea"]
+    assert e.rel_diff == pytest.approx(300 / 333 - 1, rel=1e-12)
+    worst = 0.0
+    for key, arw, bias in (("mimu", HONEYWELL_ARW, HONEYWELL_BIAS), ("ln100s", LITTON_ARW, LITTON_BIAS)):
+        q1, q2 = hand_q1(arw), hand_q2(bias)
+        base = math.sqrt(hand_attitude_variance(T30, q1, q2, 0.5 * 333e-6**2, 333e-6))
+        alt = math.sqrt(hand_attitude_variance(T30, q1, q2, 0.5 * 300e-6**2, 300e-6))
+        assert e.values["effect"][key]["nea_and_bias_rel"] == pytest.approx(alt / base - 1, rel=1e-6)
+        worst = max(worst, abs(alt / base - 1))
+    assert e.values["worst_effect"] == pytest.approx(worst, rel=1e-6)
+    assert worst < 5e-3
+    assert e.values["rate_hz"] == 2.0 == e.values["memo_rate_hz"]
+
+
+def test_erratum_p_units(E):
+    e = E["p_units"]
+    assert e.values["sigma_x_km"] == pytest.approx(math.sqrt(0.3929), rel=1e-12)
+    assert e.rel_diff == pytest.approx(0.3929 / math.sqrt(0.3929) - 1, rel=1e-12)
+    assert e.values["sigma_vx_km_s"] == pytest.approx(math.sqrt(1.6506e-7), rel=1e-12)
+
+
+def test_erratum_p_indefinite_within_rounding(E):
+    d = np.sqrt(np.diag(P_MEMO))
+    assert np.linalg.eigvalsh(P_MEMO / np.outer(d, d)).min() == pytest.approx(-1.10e-5, abs=0.05e-5)
+    # half a unit in the 5th significant digit of each printed variance
+    half = np.array([0.5e-5, 0.5e-5, 0.5e-4, 0.5e-11, 0.5e-11, 0.5e-12])
+    Pi = P_MEMO + np.diag(half)
+    di = np.sqrt(np.diag(Pi))
+    inflated = np.linalg.eigvalsh(Pi / np.outer(di, di)).min()
+    assert inflated > 0
+    v = E["p_indefinite"].values
+    assert v["min_corr_eig"] == pytest.approx(-1.10e-5, abs=0.05e-5)
+    assert v["min_corr_eig_inflated"] == pytest.approx(inflated, rel=1e-6)
+    assert v["n_negative"] == 1
+    assert v["max_variance_half_unit_rel"] == pytest.approx(0.5e-11 / 1.6506e-7, rel=1e-9)  # the vx variance
+
+
+def test_erratum_velocity_block(E):
+    literal = P_MEMO[2:6, 2:6]  # 1-based 3:6
+    assert literal.shape == (4, 4) and literal[0, 0] == 1.7653
+    velocity = P_MEMO[3:6, 3:6]  # 1-based 4:6
+    v = E["velocity_block"].values
+    assert v["literal_shape"] == 4 and v["vel_shape"] == 3
+    assert v["literal_sigma"] == pytest.approx(math.sqrt(np.linalg.eigvalsh(literal).max()), rel=1e-12)
+    assert v["vel_sigma_m_s"] == pytest.approx(1e3 * math.sqrt(np.linalg.eigvalsh(velocity).max()), rel=1e-12)
+    assert v["vel_sigma_m_s"] == pytest.approx(1.057, abs=1e-3)
+
+
+def test_erratum_velocity_formula(E):
+    D1 = np.linalg.eigvalsh(P_MEMO[3:6, 3:6]).max() * 1e6  # m^2/s^2
+    c22 = D1 + HAND_C33 * T30**2 + HAND_ACCEL_Q2 * T30**3 / 3
+    literal = D1 + HAND_Q0 * T30 + HAND_C33 * T30**4 / 4 + HAND_ACCEL_Q2 * T30**5 / 20
+    v = E["velocity_formula"].values
+    assert v["c22_sigma"] == pytest.approx(math.sqrt(c22), rel=1e-4)
+    assert v["c22_sigma"] == pytest.approx(5.422, abs=1e-3)
+    assert v["literal_sigma"] == pytest.approx(math.sqrt(literal), rel=1e-4)
+    assert v["ratio"] > 1e4
+
+
+def test_erratum_figure_3_4_wording(E):
+    rel = []
+    for i in range(3):
+        both = math.sqrt(P_MEMO[i, i] + 2 * P_MEMO[i, i + 3] * T30 + P_MEMO[i + 3, i + 3] * T30**2)
+        vel_only = math.sqrt(P_MEMO[i + 3, i + 3]) * T30
+        rel.append(vel_only / both - 1)
+    v = E["figure_3_4"].values
+    np.testing.assert_allclose(v["rel"], rel, rtol=1e-9)
+    assert v["worst_axis"] == "z"
+    assert v["worst_rel"] == pytest.approx(max(abs(x) for x in rel), rel=1e-9)
+    assert v["worst_rel"] == pytest.approx(0.0388, abs=5e-4)
+
+
+def test_erratum_accel_bias_vs_stability(E):
+    v = E["accel_bias_vs_stability"].values
+    assert v["stability_micro_g"] == pytest.approx(181 / 3, rel=1e-12)
+    assert v["cal_micro_g"] == pytest.approx(4.5e-5 / 9.80665e-6, rel=1e-9)
+    assert v["drift_micro_g"] == pytest.approx(math.sqrt(HAND_ACCEL_Q2 * T30) / 9.80665e-6, rel=1e-9)
+    total = math.sqrt(HAND_C33 + HAND_ACCEL_Q2 * T30) / 9.80665e-6
+    assert v["total_micro_g"] == pytest.approx(total, rel=1e-9)
+    assert v["total_micro_g"] == pytest.approx(5.789, abs=1e-3)
+
+
+def test_erratum_section4_has_five_numbered_comments(E):
+    v = E["section4_count"].values
+    assert v["numbered"] == 5 and v["unnumbered"] == 2 and v["with_summary"] == 6
+    assert len(an.MEMO.section4_numbered_comments) == 5
+
+
+# ==========================================================================
+# reading notes (checked and consistent)
+# ==========================================================================
+def test_reading_notes_list(N):
+    assert {"r_units", "rate", "q1_mimu", "q1_ln100s", "q2_ln100s", "digits_mimu_ln100s", "q0_q1",
+            "symbols", "memo_procedure", "quantization"} == set(N)
+
+
+def hand_sampled_filter(q1, q2, sigma, delta, n=20000):
+    """Discrete Riccati recursion by hand: Phi = [[1, D], [0, 1]],
+    Qd = [[q1 D + q2 D^3/3, q2 D^2/2], [q2 D^2/2, q2 D]], H = [1, 0]."""
+    Phi = np.array([[1.0, delta], [0.0, 1.0]])
+    Qd = np.array([[q1 * delta + q2 * delta**3 / 3, q2 * delta**2 / 2], [q2 * delta**2 / 2, q2 * delta]])
+    ell = math.sqrt(q1 + 2 * math.sqrt(sigma**2 * delta * q2))  # start near the continuous limit
+    r = sigma**2 * delta
+    P = np.array([[math.sqrt(r) * ell, math.sqrt(r * q2)], [math.sqrt(r * q2), math.sqrt(q2) * ell]])
+    for _ in range(n):
+        pre = Phi @ P @ Phi.T + Qd
+        K = pre[:, [0]] / (pre[0, 0] + sigma**2)
+        P = pre - K @ pre[[0], :]
+    return pre, P
+
+
+def test_note_r_units_and_sampled_filter(A, N):
+    assert A.star_tracker.r == pytest.approx(HAND_R, rel=1e-12) and HAND_R == pytest.approx(5.54445e-8)
+    sf = an.sampled_filter_comparison(A)
+    worst = 0.0
+    for key, arw, bias in (("mimu", HONEYWELL_ARW, HONEYWELL_BIAS), ("ln100s", LITTON_ARW, LITTON_BIAS)):
+        pre, post = hand_sampled_filter(hand_q1(arw), hand_q2(bias), NEA, DELTA)
+        s = sf[key]
+        np.testing.assert_allclose(s.pre, (pre[0, 0], pre[0, 1], pre[1, 1]), rtol=1e-6)
+        np.testing.assert_allclose(s.post, (post[0, 0], post[0, 1], post[1, 1]), rtol=1e-6)
+        assert s.post[0] < s.continuous[0] < s.pre[0]
+        worst = max(worst, abs(s.post[0] / s.continuous[0] - 1))
+        assert abs(s.sigma_post / s.sigma_continuous - 1) < 1e-4
+    assert N["r_units"].values["worst_p11_rel"] == pytest.approx(worst, rel=1e-9)
+    assert worst < 5e-3
+
+
+def test_note_same_digits_exact_power_of_ten(N):
+    ratio = hand_q1(HONEYWELL_ARW) / hand_q2(LITTON_BIAS)
+    assert ratio == pytest.approx(1e8, rel=1e-13)
+    assert N["digits_mimu_ln100s"].values["ratio"] == pytest.approx(ratio, rel=1e-12)
+
+
+def test_note_printed_values_that_agree(N):
+    assert f"{hand_q1(HONEYWELL_ARW):.4e}" == "5.8761e-12"
+    assert f"{hand_q1(LITTON_ARW):.4e}" == "4.1462e-14"
+    assert f"{hand_q2(LITTON_BIAS):.4e}" == "5.8761e-20"
+    for key in ("q1_mimu", "q1_ln100s", "q2_ln100s"):
+        assert abs(N[key].rel_diff) < 5e-5
+
+
+def test_note_read_noise(A, N):
+    assert HAND_Q0 == pytest.approx(5e-9)
+    total = max(hand_position_variance(i, T30) for i in range(3))
+    share = max(HAND_Q0 * T30 / hand_position_variance(i, T30) for i in range(3))
+    assert total > 1e10
+    v = N["q0_q1"].values
+    assert v["q0_share"] == pytest.approx(share, rel=1e-3)
+    assert v["q0_sigma_m"] == pytest.approx(math.sqrt(5e-9 * T30), rel=1e-12)
+
+
+def test_note_symbol_parallel_identity(N):
+    """(1.1) - b^2 is c22(t) of the translation model with (p11, p12, p22) in
+    place of (c22, c23, c33): hand algebra on arbitrary numbers."""
+    q1, q2, p11, p12, p22, t = 1.3, 0.7, 2.1, 0.4, 0.9, 3.3
+    attitude_part = q2 / 3 * t**3 + p22 * t**2 + (2 * p12 + q1) * t + p11
+    c22_t = q2 / 3 * t**3 + p22 * t**2 + (2 * p12 + q1) * t + p11  # c22 + 2 c23 t + c33 t^2 + q1 t + q2 t^3/3
+    assert attitude_part == c22_t
+    assert N["symbols"].rel_diff < 1e-12
+
+
+def test_note_memo_procedure(N):
+    v = N["memo_procedure"].values
+    assert 0.3 < v["worst_t0"] < 0.4
+    assert v["worst_horizon"] < 5e-4
+
+
+def test_note_quantization(N):
+    v = N["quantization"].values
+    assert v["uniform_micro_g"] == pytest.approx(4.5e-5 / math.sqrt(12) / 9.80665e-6, rel=1e-12)
+    assert v["factor"] == pytest.approx(3.4641, abs=1e-4)
+
+
+def test_errata_impact(A):
+    imp = an.errata_impact(A)
+    mimu = imp.loc["attitude, Honeywell MIMU (RLG GG1320)"]
+    hand = math.sqrt(hand_attitude_variance(T30, PRINTED_Q1["mimu"], PRINTED_Q2["mimu"], HAND_R, TRACKER_BIAS))
+    assert mimu["memo prints"] == pytest.approx(hand / DEG, rel=1e-9)
+    y = imp.loc["position y"]
+    assert y["memo prints"] == pytest.approx(math.sqrt(hand_position_variance(1, T30, q2=PRINTED_ACCEL_Q2)) / 1e3,
+                                             rel=1e-6)
+    assert y["data"] == pytest.approx(297.87, abs=0.01)
+
+
+def test_errata_frame_and_percentages(E):
+    df = an.errata_frame(E.values())
+    assert list(df.columns) == ["§", "Item", "Printed", "Computed", "Rel. diff. (%)", "Explanation"]
+    assert len(df) == len(E)
+    assert an._pct(-0.0193) == "−1.9" and an._pct(0.0132) == "+1.3" and an._pct(0.0) == "0"
+
+
+# ==========================================================================
+# verification (chapter 5)
+# ==========================================================================
+def test_verification_closed_forms_agree_to_rounding(A):
+    att = an.attitude_vs_van_loan(A)
+    trn = an.translation_vs_van_loan(A)
+    assert set(att) == {"mimu", "ln100s"}
+    assert set(trn) == {f"{q} {ax}" for q in ("position", "velocity") for ax in "xyz"}
+    assert max(c.worst for c in att.values()) < 1e-12
+    assert max(c.worst for c in trn.values()) < 1e-10
+    # the closed forms themselves, by hand at 30 h
+    assert att["ln100s"].closed[-1] == pytest.approx(
+        hand_attitude_variance(T30, hand_q1(LITTON_ARW), hand_q2(LITTON_BIAS), HAND_R, TRACKER_BIAS), rel=1e-9)
+    for i, ax in enumerate("xyz"):
+        assert trn[f"position {ax}"].closed[-1] == pytest.approx(hand_position_variance(i, T30), rel=1e-6)
+
+
+def test_steady_state_vs_riccati(A):
+    ss = an.steady_state_vs_riccati(A)
+    assert (ss["worst rel"] < 1e-12).all()
+
+
+def test_monte_carlo_checks(A):
+    mc = an.monte_carlo_checks(A)
+    assert len(mc) == len(A.gyros) + 6
+    for c in mc.values():
+        assert c.t.size == A.scenario.monte_carlo_steps
+        assert c.inside.mean() > 0.98
+        assert c.worst < 0.02
+        assert c.n_paths == A.scenario.monte_carlo_paths
+
+
+# ==========================================================================
+# budget (chapter 7)
+# ==========================================================================
+def test_attitude_budget_frame(A):
+    b = an.attitude_budget_frame(A)
+    for g in A.gyros:
+        assert b[(g.key, "share")].sum() == pytest.approx(1.0, rel=1e-12)
+    q1, q2 = hand_q1(HONEYWELL_ARW), hand_q2(HONEYWELL_BIAS)
+    assert b.loc["q2 t^3/3", ("mimu", "variance")] == pytest.approx(q2 * T30**3 / 3, rel=1e-12)
+    assert b.loc["q1 t", ("mimu", "variance")] == pytest.approx(q1 * T30, rel=1e-12)
+    assert b[("mimu", "variance")].sum() == pytest.approx(
+        hand_attitude_variance(T30, q1, q2, HAND_R, TRACKER_BIAS), rel=1e-9)
+    assert set(an.ATTITUDE_TERM_LABELS) == set(b.index) == set(an.ATTITUDE_TERM_PLAIN)
+
+
+def test_translation_budget_frame(A):
+    b = an.translation_budget_frame(A, quantity="position")
+    for i, ax in enumerate("xyz"):
+        assert b[(ax, "share")].sum() == pytest.approx(1.0, rel=1e-12)
+        assert b[(ax, "variance")].sum() == pytest.approx(hand_position_variance(i, T30), rel=1e-6)
+    assert b.loc["bias calibration c33", ("x", "variance")] == pytest.approx(HAND_C33 * T30**4 / 4, rel=1e-12)
+    v = an.translation_budget_frame(A, quantity="velocity")
+    assert v.loc["initial nav", ("y", "variance")] == pytest.approx(9.8884e-7 * 1e6, rel=1e-12)
+
+
+def test_crossover_time():
+    t = np.geomspace(1, 1000, 2001)
+    c = an.crossover_time(t, t**2, 100 * t)  # t^2 overtakes 100 t at t = 100
+    assert c == pytest.approx(100, rel=1e-3)
+    assert an.crossover_time(t, t, 2 * t) is None
+
+
+# ==========================================================================
+# trade (chapter 8)
+# ==========================================================================
+def test_attitude_trade_grid(A):
+    g = an.attitude_trade([LITTON_ARW, 2 * LITTON_ARW], [LITTON_BIAS, 2 * LITTON_BIAS], HOUR, HAND_R, TRACKER_BIAS, T30)
+    assert g.z.shape == (2, 2)
+    assert g.z[0, 0] == pytest.approx(
+        math.sqrt(hand_attitude_variance(T30, hand_q1(LITTON_ARW), hand_q2(LITTON_BIAS), HAND_R, TRACKER_BIAS)),
+        rel=1e-9)
+    assert g.z[1, 0] > g.z[0, 0] and g.z[0, 1] > g.z[0, 0]
+    assert g.z[1, 0] / g.z[0, 0] > 1.9  # bias stability dominates
+    assert g.z[0, 1] / g.z[0, 0] < 1.01  # ARW hardly matters
+
+
+def test_position_trade_grid(A):
+    cal = 4.5e-5 / 9.80665e-6
+    stab = 181 / 3
+    g = an.position_trade(A, [cal, 2 * cal], [stab])
+    worst = max(math.sqrt(hand_position_variance(i, T30)) for i in range(3))
+    assert g.z[0, 0] == pytest.approx(worst, rel=1e-6)
+    assert g.z[0, 0] == pytest.approx(297.87e3, abs=10)
+    assert g.z[0, 1] > 1.8 * g.z[0, 0]
+
+
+def test_horizon_trade(A):
+    att, tr = an.horizon_trade(A)
+    assert list(att.index) == [10.0, 20.0, 30.0, 40.0]
+    assert att.loc[30.0, "mimu"] == pytest.approx(1.6230, abs=1e-4)
+    assert att.loc[30.0, "ln100s"] == pytest.approx(0.2917, abs=1e-4)
+    assert tr.loc[30.0, "position y"] == pytest.approx(297.87, abs=0.01)
+    assert np.all(np.diff(att.values, axis=0) > 0)
+
+
+def test_growth_exponent_and_spec_range():
+    assert an.growth_exponent(10, 10**1.5, 40, 40**1.5) == pytest.approx(1.5, rel=1e-12)
+    r = an.spec_range([0.01, 1.0], 1.0, 5)
+    assert r[0] == pytest.approx(1e-3) and r[-1] == pytest.approx(10.0) and r.size == 5
+
+
+# ==========================================================================
+# conventions (chapter 9)
+# ==========================================================================
+def test_constants():
+    assert an.FLICKER_FACTOR == pytest.approx(math.sqrt(2 * math.log(2) / math.pi), rel=1e-15)
+    assert an.FLICKER_FACTOR == pytest.approx(0.6643, abs=1e-4)
+    assert an.ARW_FACTOR == 60.0
+
+
+@pytest.mark.parametrize("tau", [0.1, 1.0, 3.0, 30.0])
+def test_allan_gauss_markov_vs_quadrature(tau):
+    sigma, T = 2.0, 1.5
+    closed = an.allan_gauss_markov(tau, sigma, T)
+    quad = an.allan_from_autocorrelation(tau, lambda s: sigma**2 * np.exp(-s / T), n=200001)
+    assert closed == pytest.approx(quad, rel=1e-6)
+
+
+def test_allan_limits():
+    sigma, T = 1.0, 100.0
+    # tau << T: a random walk of intensity 2 sigma^2 / T, Allan variance q tau / 3
+    assert an.allan_gauss_markov(0.01, sigma, T) == pytest.approx(2 * sigma**2 / T * 0.01 / 3, rel=1e-3)
+    # tau >> T: white noise of density 2 sigma^2 T, Allan variance 2 sigma^2 T / tau
+    assert an.allan_gauss_markov(1e7, sigma, T) == pytest.approx(2 * sigma**2 * T / 1e7, rel=1e-3)
+    # white noise and random walk against quadrature of their definitions
+    assert an.allan_rrw(HOUR, 1.0 / HOUR) == pytest.approx(1.0 / 3)
+    assert an.allan_arw(4.0, 2.0) == 0.5
+    assert an.allan_flicker(5.0, 1.0) == pytest.approx(2 * math.log(2) / math.pi)
+
+
+def test_gyro_readings(A):
+    g = A.gyro("mimu")
+    R = {r.key: r for r in an.gyro_readings(A, g)}
+    q1, q2 = hand_q1(HONEYWELL_ARW), hand_q2(HONEYWELL_BIAS)
+    sb = HONEYWELL_BIAS * DEG / 3600
+    assert R["memo"].sigma == pytest.approx(math.sqrt(hand_attitude_variance(T30, q1, q2, HAND_R, TRACKER_BIAS)),
+                                            rel=1e-9)
+    assert R["allan"].q2_equivalent == pytest.approx(3 * q2, rel=1e-12)
+    assert 1.6 < R["allan"].sigma / R["memo"].sigma < math.sqrt(3)
+    cal = math.sqrt(HAND_R) * math.sqrt(q1) + q1 * T30 + TRACKER_BIAS**2
+    assert R["cal"].sigma == pytest.approx(math.sqrt(cal), rel=1e-9)
+    assert R["uncal"].sigma == pytest.approx(math.sqrt(cal + sb**2 * T30**2), rel=1e-9)
+    assert R["one_sigma"].sigma == pytest.approx(math.sqrt(hand_attitude_variance(
+        T30, hand_q1(0.025), hand_q2(0.05), HAND_R, TRACKER_BIAS)), rel=1e-9)
+    assert R["arw_h"].sigma == pytest.approx(math.sqrt(hand_attitude_variance(
+        T30, q1 / 3600, q2, HAND_R, TRACKER_BIAS)), rel=1e-9)
+    assert R["gm"].sigma < R["memo"].sigma
+
+
+def test_gauss_markov_attitude_limits():
+    q1, r, b, t = hand_q1(HONEYWELL_ARW), HAND_R, TRACKER_BIAS, np.array([T30])
+    q2 = hand_q2(HONEYWELL_BIAS)
+    # very long correlation time, 2 sigma^2 / T = q2: the memo's random walk
+    T = 1e13
+    s = math.sqrt(q2 * T / 2)
+    gm = an.gauss_markov_attitude_variance(t, q1, s, T, r, b)[0]
+    assert gm == pytest.approx(hand_attitude_variance(T30, q1, q2, r, b), rel=1e-3)
+    # very short correlation time: the bias is white noise of density 2 sigma^2 T, an extra ARW
+    T, s = 1.0, 1e-6
+    gm = an.gauss_markov_attitude_variance(t, q1, s, T, r, b)[0]
+    q1_eff = q1 + 2 * s**2 * T
+    assert gm == pytest.approx(math.sqrt(r * q1_eff) + q1_eff * T30 + b**2, rel=2e-3)
+
+
+def test_accel_readings(A):
+    keys, labels, sig, q2s = an.accel_readings(A)
+    assert keys == ["memo", "print", "allan", "gm", "cal", "uncal"]
+    S = dict(zip(keys, sig))
+    for i in range(3):
+        assert S["memo"][i] == pytest.approx(math.sqrt(hand_position_variance(i, T30)), rel=1e-6)
+        assert S["print"][i] == pytest.approx(math.sqrt(hand_position_variance(i, T30, q2=PRINTED_ACCEL_Q2)), rel=1e-6)
+        assert S["cal"][i] == pytest.approx(math.sqrt(hand_position_variance(i, T30, q2=0.0)), rel=1e-6)
+        sa2 = (ACCEL_STAB_MG * 1e-3 * G0) ** 2
+        assert S["uncal"][i] == pytest.approx(math.sqrt(hand_position_variance(i, T30, q2=0.0, c33=sa2)), rel=1e-6)
+        # a year-long Gauss-Markov is a random walk of intensity 2 sigma^2/T over 30 h
+        assert S["gm"][i] == pytest.approx(math.sqrt(hand_position_variance(i, T30, q2=2 * HAND_ACCEL_Q2)), rel=2e-3)
+    assert q2s[keys.index("allan")] == pytest.approx(3 * HAND_ACCEL_Q2, rel=1e-9)
+
+
+# ==========================================================================
+# what-if (chapter 10)
+# ==========================================================================
+def test_with_gyro_and_accelerometer(A):
+    import dataclasses
+
+    third = dataclasses.replace(A.gyro("ln100s"), key="third", name="Third", bias_stability_deg_per_h=LITTON_BIAS / 2)
+    B = an.with_gyro(A, third)
+    assert [g.key for g in B.gyros] == ["mimu", "ln100s", "third"]
+    assert [g.key for g in A.gyros] == ["mimu", "ln100s"]  # the original is untouched
+    C = an.with_accelerometer(A, bias_calibration_window_s=30.0)
+    assert C.accelerometer.c33 == pytest.approx((0.0027 / 30) ** 2, rel=1e-12)
+    cmp = an.compare_horizon(A, {"third": B, "cal": C})
+    assert math.isnan(cmp.loc["attitude, Third", "baseline"])
+    s = math.sqrt(hand_attitude_variance(T30, hand_q1(LITTON_ARW), hand_q2(LITTON_BIAS / 2), HAND_R, TRACKER_BIAS))
+    assert cmp.loc["attitude, Third", "third"] == pytest.approx(s / DEG, rel=1e-9)
+    assert cmp.loc["position y", "cal"] == pytest.approx(
+        math.sqrt(hand_position_variance(1, T30, c33=(0.0027 / 30) ** 2)) / 1e3, rel=1e-6)
+    assert cmp.loc["position y", "third"] == cmp.loc["position y", "baseline"]
+    assert list(cmp.columns) == ["unit", "baseline", "third", "cal"]
+
+
+def test_horizon_frame(A):
+    hf = an.horizon_frame(A)
+    assert hf.loc["attitude, Litton LN-100S (ZLG)", "unit"] == "deg"
+    assert hf.loc["attitude, Litton LN-100S (ZLG)", "value"] == pytest.approx(0.2917, abs=1e-4)
+    rss = math.sqrt(sum(hand_position_variance(i, T30) for i in range(3))) / 1e3
+    assert hf.loc["position RSS", "value"] == pytest.approx(rss, rel=1e-6)
+
+
+def test_with_latex_columns():
+    from nav.tables import myst_table
+    import pandas as pd
+
+    t = an.with_latex_columns(myst_table(pd.DataFrame({"a": [1.0]}), "cap", "tab-x", index=False), [1])
+    assert t.markdown.startswith("```{tabularcolumns}")
+    assert ":class: longtable" in t.markdown
+    assert r"\Y{0.970}" in t.markdown
+
+
+def test_helpers():
+    assert an.round_sig(1.81361e-18, 5) == 1.8136e-18
+    assert an.rel_diff(2.0, 1.0) == 1.0
+    assert an.fmt(30.0) == "30" and an.fmt(0.003) == "0.003"
+
+
+# ==========================================================================
+# figures of chapters 5-9
+# ==========================================================================
+def test_figures_are_pure_and_log_scaled(A):
+    from matplotlib.figure import Figure
+
+    import nav.plots_beyond as PB
+
+    att = an.attitude_vs_van_loan(A)
+    trn = an.translation_vs_van_loan(A)
+    f = PB.relative_discrepancy(att, trn, floor=2.2e-16)
+    assert isinstance(f, Figure)
+    ax = f.axes[0]
+    assert ax.get_xscale() == "log" and ax.get_yscale() == "log" and "[h]" in ax.get_xlabel()
+    t = A.scenario.time_grid_s()
+    g = A.gyros[0]
+    shares = {"a": {k: v for k, v in __import__("nav.budget").budget.attitude_shares(
+        t, g.q1, g.q2, A.star_tracker.r, A.star_tracker.b).items()}}
+    f = PB.share_vs_time(t, list(shares.items()), an.ATTITUDE_TERM_PLAIN, 30.0)
+    assert f.axes[0].get_xscale() == "log"
+    grid = an.attitude_trade(np.geomspace(1e-4, 1e-2, 5), np.geomspace(1e-3, 1e-1, 6), HOUR, HAND_R, TRACKER_BIAS, T30)
+    f = PB.trade_contours(grid, DEG, "deg", "x", "y", [("p", 1e-3, 1e-2)], "t")
+    assert f.axes[0].get_xscale() == "log" and f.axes[0].get_yscale() == "log"
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+
+
+def test_propagate_stepped():
+    """Ornstein-Uhlenbeck variance e^{-2t/T} P0 + s^2 (1 - e^{-2t/T}) (hand),
+    also where a single Van Loan exponential would overflow (t/T = 1000)."""
+    T, s2, P0 = 2.0, 3.0, 0.5
+    F, Qc = np.array([[-1.0 / T]]), np.array([[2 * s2 / T]])
+    t = np.array([0.0, 1.0, 5.0, 2000.0])
+    out = an.propagate_stepped(F, Qc, [[P0]], t, max_step=T)[:, 0, 0]
+    hand = np.exp(-2 * t / T) * P0 + s2 * (1 - np.exp(-2 * t / T))
+    np.testing.assert_allclose(out, hand, rtol=1e-10)
+    # and the memo's nilpotent model: same as one exponential
+    from nav import verify
+
+    F, Qc = verify.attitude_model(1e-12, 1e-18)
+    P0 = np.diag([1e-9, 1e-15])
+    t = np.array([10.0, 1e4, T30])
+    np.testing.assert_allclose(an.propagate_stepped(F, Qc, P0, t, max_step=3600.0),
+                               verify.van_loan(F, Qc, P0, t), rtol=1e-9)
+
+
+def test_md_value():
+    assert an.md_value(3) == "3" and an.md_value(30.0) == "30" and an.md_value(0.0027) == "0.0027"
+    assert an.md_value(5e-9) == r"{math}`5\times 10^{-9}`"
+    assert an.md_value(-1.1e-5, 2) == r"{math}`-1.1\times 10^{-5}`"
+    assert an.md_value(None) == "—" and an.md_value(float("nan")) == "—"
+def test_md_value_integers_in_range():
+    assert an.md_value(300.0, 2) == "300" and an.md_value(254.4, 3) == "254"
+def test_pct_tiny():
+    assert an._pct(1e-7) == "<0.01" and an._pct(-2.46) == "−246"
