@@ -60,14 +60,21 @@ def myst_table(
     index_header: str = "",
     align: str = "right",
     widths: str | None = None,
+    label_width: int | None = None,
 ) -> MystTable:
     """Render ``df`` as a numbered MyST table with ``caption`` and label ``name``.
 
     Numbers are formatted by ``formatter`` (4 significant digits by default);
     strings pass through. Column names and index labels may contain MyST
     inline markup such as ``{math}`` roles. ``widths`` (e.g. "16 21 21 21 21")
-    sets relative column widths, which the PDF honours.
+    sets relative column widths, which the PDF honours; ``label_width=N``
+    instead gives the label column N % and shares the rest equally, so the
+    table still fits when data/ adds a column (a third gyro, say).
     """
+    if label_width is not None:
+        n = len(df.columns)
+        rest = (100 - label_width) / max(n, 1)
+        widths = " ".join([str(label_width)] + [f"{rest:.0f}"] * n)
     headers = ([index_header] if index else []) + [str(c) for c in df.columns]
     rows = []
     for label, row in df.iterrows():
