@@ -23,17 +23,18 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
 import pytest
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bench"))
+import scratch as _scratch  # noqa: E402  (bench/scratch.py: the shared scratch-copy helper)
+
 ROOT = Path(__file__).resolve().parents[1]
 PY = ROOT / ".venv" / "bin" / "python"
-COPY_DIRS = ("book", "nav", "data", "bench")
-COPY_FILES = ("_config.yml", "_toc.yml", "Makefile", "apt.txt", "pyproject.toml", "uv.lock")
-IGNORE = shutil.ignore_patterns("__pycache__", "_build", ".ipynb_checkpoints", "*.pyc")
 PDF_REL = Path("_build/pdf/em-3455-00-005.pdf")
 OLD = 946684800  # 2000-01-01: the fake last good build is older than every input
 CSV = "approach_nav_covariance.csv"
@@ -197,24 +198,7 @@ CASES = [
 # --------------------------------------------------------------------------
 def scratch_repo(dst: Path) -> Path:
     """A copy of the repository's sources (mtimes kept) sharing .venv and .tools."""
-    dst.mkdir(parents=True)
-    for name in COPY_DIRS:
-        if (ROOT / name).is_dir():
-            shutil.copytree(ROOT / name, dst / name, copy_function=shutil.copy2, ignore=IGNORE)
-    for name in COPY_FILES:
-        shutil.copy2(ROOT / name, dst / name)
-    for name in (".venv", ".tools"):
-        if (ROOT / name).exists():
-            os.symlink(ROOT / name, dst / name)
-    # never re-sync the shared .venv from a scratch copy (an unsynced edit of
-    # pyproject.toml / uv.lock would make `make` run `uv sync` on it)
-    stamp = ROOT / ".venv" / ".locked"
-    if stamp.exists():
-        t = stamp.stat().st_mtime
-        for name in ("pyproject.toml", "uv.lock"):
-            if (dst / name).stat().st_mtime > t:
-                os.utime(dst / name, (t - 1, t - 1))
-    return dst
+    return _scratch.scratch_repo(dst, ROOT)
 
 
 def fake_last_good_build(repo: Path) -> None:
