@@ -31,7 +31,12 @@ BOOK_SRC := $(shell find book -type f \( -name '*.md' -o -name '*.bib' -o -name 
 NAV_SRC  := $(shell find nav -type f -name '*.py' -not -path '*/__pycache__/*')
 DATA     := $(shell find data -type f)
 CONF     := _config.yml _toc.yml
-INPUTS   := $(BOOK_SRC) $(NAV_SRC) $(DATA) $(CONF) $(ENV_STAMP)
+# The outputs are stamped with the git commit of their sources: a new commit
+# (or a change of the modified state) rebuilds them, even with the same sources.
+GIT_STATE := $(shell git rev-parse --short=12 HEAD 2>/dev/null)$(shell git status --porcelain --untracked-files=no 2>/dev/null | grep -q . && echo +modified)
+COMMIT_STAMP := $(STAMPS)/commit
+$(shell mkdir -p $(STAMPS); [ "$$(cat $(COMMIT_STAMP) 2>/dev/null)" = "$(GIT_STATE)" ] || echo "$(GIT_STATE)" > $(COMMIT_STAMP))
+INPUTS   := $(BOOK_SRC) $(NAV_SRC) $(DATA) $(CONF) $(ENV_STAMP) $(COMMIT_STAMP)
 
 # The chapters import `nav` from the repository root.
 export PYTHONPATH := $(CURDIR)

@@ -11,9 +11,11 @@
   unnumbered closing chapter "References" (LaTeX sets it as its own chapter
   anyway; without this the page would leave an empty numbered chapter).
 
-The stamp is injected at write time (``html-page-context`` and the LaTeX
-``maketitle`` element), so it never invalidates Sphinx's environment and an
-unchanged chapter is not re-read just because the clock moved.
+The stamp lives in configuration values that only affect writing (the
+theme's ``extra_footer`` and the LaTeX ``maketitle``), so a new stamp makes
+Sphinx rewrite every page but never re-read or re-execute a chapter. The
+Makefile rebuilds when the git commit (or the modified state) of the sources
+changes, so the stamp always names the commit the outputs were built from.
 """
 
 from __future__ import annotations
@@ -110,18 +112,25 @@ def _on_config_inited(app: Sphinx, config: Config) -> None:
     elements.setdefault("papersize", "letterpaper")
     elements.setdefault("pointsize", "11pt")
     config.latex_elements = elements
+    # The footer is a theme option: Sphinx rewrites every page when it changes
+    # (a new commit or build date) without re-reading or re-executing anything.
+    options = dict(config.html_theme_options or {})
+    options["extra_footer"] = _footer(app, stamp)
+    config.html_theme_options = options
 
 
-def _on_html_page_context(app: Sphinx, pagename: str, templatename: str,
-                          context: dict[str, Any], doctree: Any) -> None:
-    stamp = app.provenance  # type: ignore[attr-defined]
+def _footer(app: Sphinx, stamp: dict[str, str]) -> str:
     when = f" of {stamp['commit_date']}" if stamp["commit_date"] else ""
-    context["theme_extra_footer"] = (
+    return (
         '<p class="provenance">Memo '
         f"{app.config.memo_number} re-issued from sources at git commit "
         f'<code class="provenance-commit">{stamp["commit"]}</code>{when}; '
         f'built <span class="provenance-date">{stamp["build_date"]}</span>.</p>'
     )
+
+
+def _on_html_page_context(app: Sphinx, pagename: str, templatename: str,
+                          context: dict[str, Any], doctree: Any) -> None:
     # Thebe (live code via Binder) is off, but sphinx-thebe still injects its
     # loader twice (a JavaScript redeclaration error on every page) and with
     # it a CDN address: drop both, the site stays fully offline.
