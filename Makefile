@@ -35,7 +35,7 @@ CONF     := _config.yml _toc.yml
 # (or a change of the modified state) rebuilds them, even with the same sources.
 GIT_STATE := $(shell git rev-parse --short=12 HEAD 2>/dev/null)$(shell git status --porcelain --untracked-files=no 2>/dev/null | grep -q . && echo +modified)
 COMMIT_STAMP := $(STAMPS)/commit
-$(shell mkdir -p $(STAMPS); [ "$$(cat $(COMMIT_STAMP) 2>/dev/null)" = "$(GIT_STATE)" ] || echo "$(GIT_STATE)" > $(COMMIT_STAMP))
+$(shell mkdir -p $(STAMPS); [ -f $(COMMIT_STAMP) ] && [ "$$(cat $(COMMIT_STAMP))" = "$(GIT_STATE)" ] || echo "$(GIT_STATE)" > $(COMMIT_STAMP))
 INPUTS   := $(BOOK_SRC) $(NAV_SRC) $(DATA) $(CONF) $(ENV_STAMP) $(COMMIT_STAMP)
 
 # The chapters import `nav` from the repository root.
