@@ -14,7 +14,6 @@ import html
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -23,8 +22,10 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "bench"))
 
 from nav.tables import fmt_sig  # noqa: E402
+from scratch import scratch_repo  # noqa: E402  (bench/scratch.py, shared with the benchmarks)
 
 NEW_ARW = 0.05  # deg/sqrt(h), LN-100S (the memo: 0.0007)
 THIRD = {
@@ -53,17 +54,7 @@ def _toml_value(v):
 @pytest.fixture(scope="module")
 def scratch(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A copy of the repository with edited data/."""
-    dst = tmp_path_factory.mktemp("whatif") / "repo"
-    dst.mkdir()
-    ignore = shutil.ignore_patterns("__pycache__", "_build", ".ipynb_checkpoints")
-    for name in ("book", "nav", "data", "bench"):
-        if (ROOT / name).exists():
-            shutil.copytree(ROOT / name, dst / name, copy_function=shutil.copy2, ignore=ignore)
-    for name in ("_config.yml", "_toc.yml", "Makefile", "apt.txt", "pyproject.toml", "uv.lock"):
-        shutil.copy2(ROOT / name, dst / name)
-    for name in (".venv", ".tools"):
-        if (ROOT / name).exists():
-            os.symlink(ROOT / name, dst / name)
+    dst = scratch_repo(tmp_path_factory.mktemp("whatif") / "repo", ROOT)
     subprocess.run(["git", "init", "-q"], cwd=dst, check=True)
 
     gyros = dst / "data" / "gyros.toml"
