@@ -51,9 +51,13 @@ JB_FLAGS := -n -W --keep-going
 LOG_FILTER := awk '{ gsub(/\033\[[0-9;]*m/, "") } /NbParserConfig|MdParserConfig|IPKernelApp/ { next } /An error occurred while executing the following cell/ { show = 60 } show > 0 { show--; print "    " $$0; fflush(); next } /Executing|Executed|WARNING|ERROR|Error|Traceback|Exception|build succeeded|build finished|Output written|^!|^l\.[0-9]/ { print "    " $$0; fflush() }'
 
 APT_PACKAGES := $(shell grep -v '^\s*\#' apt.txt)
-SYSTEM_CMDS  := xelatex latexmk pdftoppm chromium
+# The report needs TeX; the tests also need poppler and Chromium. Either set
+# missing installs the whole of apt.txt.
+BUILD_CMDS   := xelatex latexmk
+TEST_CMDS    := $(BUILD_CMDS) pdftoppm chromium
+SYSTEM_CMDS  ?= $(TEST_CMDS)
 
-.PHONY: all html pdf test bench check-repro clean distclean help env system-deps
+.PHONY: all html pdf test bench check-repro clean distclean help env system-deps build-deps
 
 # One build at a time per checkout (flock): two builds sharing _build/stage
 # would corrupt each other.
@@ -86,6 +90,9 @@ $(ENV_STAMP): pyproject.toml uv.lock | $(UV)
 	UV_PYTHON_DOWNLOADS=never $(UV) sync --locked --python $(PYTHON) --quiet
 	@touch $@
 
+build-deps:
+	@$(MAKE) system-deps SYSTEM_CMDS="$(BUILD_CMDS)"
+
 system-deps: ## install the Debian packages of apt.txt if a tool is missing
 	@missing=""; for c in $(SYSTEM_CMDS); do command -v $$c >/dev/null 2>&1 || missing="$$missing $$c"; done; \
 	if [ -n "$$missing" ]; then \
@@ -108,7 +115,7 @@ define check_inputs
 	@$(PY) book/_ext/cache_sync.py $(CURDIR) $(STAGE)
 endef
 
-$(STAMPS)/html: $(INPUTS) | system-deps
+$(STAMPS)/html: $(INPUTS) | build-deps
 	$(check_inputs)
 	@echo "==> building HTML (executes changed chapters; errors and warnings fail the build)"
 	@$(JB) $(JB_FLAGS) --builder html 2>&1 | tee $(STAGE)/html.log | $(LOG_FILTER)
@@ -120,7 +127,7 @@ $(STAMPS)/html: $(INPUTS) | system-deps
 	@mv $(HTML_DIR).new $(HTML_DIR) && rm -rf $(HTML_DIR).old
 	@mkdir -p $(STAMPS) && touch $@
 
-$(PDF): $(INPUTS) | system-deps
+$(PDF): $(INPUTS) | build-deps
 	$(check_inputs)
 	@echo "==> building PDF (LaTeX via xelatex; takes a minute)"
 	@$(JB) $(JB_FLAGS) --builder pdflatex 2>&1 | tee $(STAGE)/pdf.log | $(LOG_FILTER)
