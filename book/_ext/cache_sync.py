@@ -49,13 +49,27 @@ def chapters_using_nav(book: Path) -> list[Path]:
     )
 
 
+def ensure_cache(cache_dir: Path) -> None:
+    """Create the jupyter-cache database before Sphinx starts.
+
+    The chapters are executed by parallel Sphinx workers; on a cold build each
+    would otherwise try to create the cache's tables at the same moment
+    ("table settings already exists").
+    """
+    from jupyter_cache import get_cache
+
+    get_cache(cache_dir).list_cache_records()
+
+
 def main(root: Path, stage: Path) -> int:
     stamp = stage / "inputs.sha256"
     new = inputs_digest(root)
     old = stamp.read_text().strip() if stamp.exists() else None
-    if old == new:
-        return 0
     cache_dir = stage / ".jupyter_cache"
+    stage.mkdir(parents=True, exist_ok=True)
+    if old == new:
+        ensure_cache(cache_dir)
+        return 0
     dropped = []
     if cache_dir.exists():
         from jupyter_cache import get_cache
@@ -71,7 +85,7 @@ def main(root: Path, stage: Path) -> int:
             "==> nav/ or data/ changed: re-executing "
             + (", ".join(sorted(dropped)) if dropped else "(no cached chapter)")
         )
-    stage.mkdir(parents=True, exist_ok=True)
+    ensure_cache(cache_dir)
     stamp.write_text(new + "\n")
     return 0
 
