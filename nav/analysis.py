@@ -441,7 +441,14 @@ def errata(A: Assumptions) -> list[Erratum]:
                          "(the same formula reproduces the other gyro prints)"),
             printed_value=g.memo_q2_rad2_per_s3,
             computed_value=q2,
-            values={"q2": q2, "q2_4": round_sig(q2, digits - 1), "memo_4": round_sig(g.memo_q2_rad2_per_s3, digits - 1)},
+            values={
+                "q2": q2, "q2_4": round_sig(q2, digits - 1),
+                "memo_4": round_sig(g.memo_q2_rad2_per_s3, digits - 1),
+                # q2 scales with DEG^2: effect of a rounded pi or a rounded radian
+                "pi_rounded_rel": (units.PI_ROUNDED / math.pi) ** 2 - 1.0,
+                "deg_per_rad_rounded": units.DEG_PER_RAD_ROUNDED,
+                "rad_rounded_rel": (1.0 / (units.DEG_PER_RAD_ROUNDED * units.DEG)) ** 2 - 1.0,
+            },
         ))
     for g in A.gyros:
         if g.memo_q1_rad2_per_s is None or round_sig(g.q1, digits) == round_sig(g.memo_q1_rad2_per_s, digits):

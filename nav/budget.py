@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import attitude
+from . import attitude, translation
 from .data import Assumptions
 from .translation import POSITION, VELOCITY
 
@@ -43,6 +43,27 @@ def attitude_shares(t: ArrayLike, q1: float, q2: float, r: float, b: float) -> d
     return shares(attitude.variance_terms(t, q1, q2, r, b))
 
 
+# Which terms of eq. (1.6) / c22(t) (nav.translation) make up each budget entry.
+# The cross terms c13, c23 are zero here: the accel bias is uncorrelated with
+# the approach-navigation errors at separation.
+_GROUPS = {
+    "position": {
+        INITIAL: ("c11", "2 c12 t", "c22 t^2", "c13 t^2", "c23 t^3"),
+        BIAS_STABILITY: ("q2 t^5/20",),
+        CALIBRATION: ("c33 t^4/4",),
+        READ_NOISE: ("q0 t",),
+        VELOCITY_RANDOM_WALK: ("q1 t^3/3",),
+    },
+    "velocity": {
+        INITIAL: ("c22", "2 c23 t"),
+        BIAS_STABILITY: ("q2 t^3/3",),
+        CALIBRATION: ("c33 t^2",),
+        READ_NOISE: (),
+        VELOCITY_RANDOM_WALK: ("q1 t",),
+    },
+}
+
+
 def translation_terms(
     P6_si: ArrayLike,
     t: ArrayLike,
@@ -54,33 +75,28 @@ def translation_terms(
 ) -> dict[str, FloatArray]:
     """Per-axis variance contributions (m^2 or m^2/s^2), each shape (len(t), 3).
 
-    position: initial = P_rr + 2 t P_rv + t^2 P_vv (diagonal), q2 t^5/20,
-    c33 t^4/4, q0 t, q1 t^3/3. velocity: initial = P_vv, q2 t^3/3, c33 t^2,
-    0, q1 t. Their sum is the diagonal of ``propagate_exact``.
+    Each axis of the memo frame is propagated with the scalar terms of eq. (1.6)
+    (position) or c22(t) (velocity), C(0) taken from the diagonal of the
+    approach covariance; the terms are then grouped into initial nav error,
+    q2, c33, q0 and q1. Their sum is the diagonal of ``propagate_exact``.
     """
+    if quantity not in _GROUPS:
+        raise ValueError(f"quantity must be 'position' or 'velocity', got {quantity!r}")
     P = np.asarray(P6_si, dtype=float)
-    t = np.atleast_1d(np.asarray(t, dtype=float))[:, None]
+    t = np.atleast_1d(np.asarray(t, dtype=float))
     rr = np.diag(P[POSITION, POSITION])
     rv = np.diag(P[POSITION, VELOCITY])
     vv = np.diag(P[VELOCITY, VELOCITY])
-    one = np.ones((1, 3))
-    if quantity == "position":
-        return {
-            INITIAL: rr + 2.0 * t * rv + t**2 * vv,
-            BIAS_STABILITY: q2 * t**5 / 20.0 * one,
-            CALIBRATION: c33 * t**4 / 4.0 * one,
-            READ_NOISE: q0 * t * one,
-            VELOCITY_RANDOM_WALK: q1 * t**3 / 3.0 * one,
-        }
-    if quantity == "velocity":
-        return {
-            INITIAL: vv + 0.0 * t,
-            BIAS_STABILITY: q2 * t**3 / 3.0 * one,
-            CALIBRATION: c33 * t**2 * one,
-            READ_NOISE: 0.0 * t * one,
-            VELOCITY_RANDOM_WALK: q1 * t * one,
-        }
-    raise ValueError(f"quantity must be 'position' or 'velocity', got {quantity!r}")
+    out = {name: np.zeros((t.size, 3)) for name in _GROUPS[quantity]}
+    for k in range(3):
+        C0 = translation.initial_covariance(c11=rr[k], c12=rv[k], c22=vv[k], c33=c33)
+        if quantity == "position":
+            terms = translation.position_terms(t, C0, q0, q1, q2)
+        else:
+            terms = translation.velocity_terms(t, C0, q1, q2)
+        for name, keys in _GROUPS[quantity].items():
+            out[name][:, k] = sum((terms[key] for key in keys), np.zeros(t.size))
+    return out
 
 
 def translation_shares(

@@ -25,6 +25,12 @@ DEG: float = math.pi / 180.0
 """One degree in rad."""
 ARCSEC: float = DEG / 3600.0
 """One arc-second in rad."""
+
+# Hand roundings an analyst of 2000 might have used for the deg -> rad factor;
+# the errata chapter checks whether either explains a printed digit.
+PI_ROUNDED: float = 3.1416
+DEG_PER_RAD_ROUNDED: float = 57.3
+
 MICRO_RAD: float = 1e-6
 """One micro-radian in rad."""
 

@@ -35,17 +35,7 @@ ACCEL_STAB_MG = 0.181 / 3
 READ_NOISE, FS = 0.003 / 3, 200.0
 QUANT, WINDOW = 0.0027, 60.0
 
-# eq. (2.3) as printed (km, km/s)
-P_MEMO = np.array(
-    [
-        [3.9290e-001, -5.0078e-002, -1.0918e-001, -1.6848e-004, -1.9538e-004, -2.7377e-005],
-        [-5.0078e-002, 6.7331e-001, 1.0764e000, -2.2722e-004, 7.8888e-004, 2.3855e-004],
-        [-1.0918e-001, 1.0764e000, 1.7653e000, -3.5091e-004, 1.2978e-003, 3.7458e-004],
-        [-1.6848e-004, -2.2722e-004, -3.5091e-004, 1.6506e-007, -2.0206e-007, -7.5660e-008],
-        [-1.9538e-004, 7.8888e-004, 1.2978e-003, -2.0206e-007, 9.8884e-007, 2.7819e-007],
-        [-2.7377e-005, 2.3855e-004, 3.7458e-004, -7.5660e-008, 2.7819e-007, 8.6098e-008],
-    ]
-)
+from memo_printed import P_MEMO  # noqa: E402  eq. (2.3) as printed (km, km/s)
 
 
 def hand_q1(arw_deg_sqrt_h):
@@ -124,6 +114,13 @@ def test_erratum_honeywell_q2_fifth_digit(E):
     assert e.rel_diff == pytest.approx(1.03e-4, abs=0.01e-4)
     # the Litton print has no slip
     assert f"{hand_q2(LITTON_BIAS):.4e}" == "5.8761e-20"
+    # rounded constants move q2 (which scales with the deg->rad factor squared)
+    # far more or far less than the slip: neither explains it
+    pi_rel = (3.1416 / math.pi) ** 2 - 1
+    rad_rel = (180 / math.pi / 57.3) ** 2 - 1
+    assert e.values["pi_rounded_rel"] == pytest.approx(pi_rel, rel=1e-12)
+    assert e.values["rad_rounded_rel"] == pytest.approx(rad_rel, rel=1e-9)
+    assert abs(pi_rel) < 0.1 * e.rel_diff < abs(rad_rel)
 
 
 def test_erratum_accel_q2_conventions(E):
