@@ -75,6 +75,13 @@ INPUTS   := $(BOOK_SRC) $(NAV_SRC) $(DATA) $(CONF) $(ENV_STAMP) $(COMMIT_STAMP)
 export PYTHONPATH := $(CURDIR)
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
+# One BLAS thread per process: two chapter kernels run side by side on two
+# cores, and OpenBLAS's own threads on top of them (small matrices, many
+# calls) made the chapters twice as slow (ch5 14 s -> 8 s with two kernels at
+# once). Set them in the environment to choose otherwise.
+export OPENBLAS_NUM_THREADS ?= 1
+export OMP_NUM_THREADS ?= 1
+export MKL_NUM_THREADS ?= 1
 
 JB       := $(PY) book/_ext/jb.py build book --config $(CURDIR)/_config.yml --toc $(CURDIR)/_toc.yml
 JB_FLAGS := -n -W --keep-going
@@ -176,7 +183,7 @@ $(STAMPS)/data: $(NAV_SRC) $(DATA) $(ENV_STAMP) | build-deps
 
 $(STAMPS)/executed: $(INPUTS) $(STAMPS)/data
 	@mkdir -p $(STAGE)
-	@$(PY) book/_ext/preexec.py $(CURDIR) 2>&1 | awk '!/IPKernelApp|NbParserConfig/ { print; fflush() }'
+	@$(PY) book/_ext/preexec.py $(CURDIR) 2>&1 | { grep --line-buffered -v -E 'IPKernelApp|NbParserConfig' || [ $$? = 1 ]; }
 	@touch $@
 
 # The HTML build writes into $(STAGE) and its stamp says how the stage links

@@ -89,6 +89,55 @@ def test_table_carries_provenance(published):
     assert meta["nav"] == {"key": "tab-x", "kind": "table", "provenance": {}}
 
 
+def test_figure_names_the_function_that_computed_its_inputs(published):
+    """Oracle: the memo's attitude model (eq. 1.1) reads the gyros and the star
+    tracker only; the time grid reads the scenario. A figure drawn from the
+    fields of results computed with ``C.run`` names the computing function
+    first (the one with the most nav calls), the time grid after it, the union
+    of their files, and the presentation function as ``shown_by``."""
+    from pathlib import Path
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    import nav.sigmas
+
+    root = Path(__file__).resolve().parents[1]
+    C = chapter.Chapter(root / "data")
+    t = C.run(nav.sigmas.time_grid, C.A)
+    curves = C.run(nav.sigmas.attitude_curves, C.A, t)
+    field = next(iter(curves.values()))  # one gyro's curve: an item of the result
+
+    def draw(x, y):
+        fig, ax = plt.subplots()
+        ax.plot(x, np.ones_like(x))
+        return fig
+
+    C.figure("fig-x", draw, t, field)
+    plt.close("all")
+    prov = published[-1][1]["nav"]["provenance"]
+    assert [f["function"] for f in prov["functions"]] == ["nav.sigmas.attitude_curves", "nav.sigmas.time_grid"]
+    assert prov["function"] == "nav.sigmas.attitude_curves"
+    assert prov["data_files"] == ["data/gyros.toml", "data/scenario.toml", "data/star_tracker.toml"]
+    assert "shown_by" not in prov  # draw is not a nav function
+    line = (root / prov["file"]).read_text().splitlines()[prov["line"] - 1]
+    assert line.startswith("def attitude_curves")
+
+
+def test_merge_keeps_a_builder_without_computed_inputs():
+    own = {"function": "nav.book.x.f", "functions": [{"function": "nav.book.x.f"}]}
+    assert trace.merge(own, []) is own
+    assert trace.merge(own, [{"data_files": ["d"]}]) is own  # an input without a function is no origin
+    up = {"function": "nav.a.g", "functions": [{"function": "nav.a.g"}], "calls": ["nav.a.g"], "data_files": ["d"]}
+    got = trace.merge(own, [up])
+    assert got["function"] == "nav.a.g" and got["data_files"] == ["d"] and got["calls"] == ["nav.a.g"]
+    computed = {**own, "calls": ["nav.b.h"], "functions": [{"function": "nav.b.h"}]}
+    assert [f["function"] for f in trace.merge(computed, [up], own_first=True)["functions"]] == ["nav.b.h", "nav.a.g"]
+    assert [f["function"] for f in trace.merge(computed, [up])["functions"]] == ["nav.a.g", "nav.b.h"]
+
+
 def test_trace_stub_signature():
     assert trace.run(lambda a, b=0: a + b, 1, b=2) == (3, {})
 

@@ -78,6 +78,47 @@ def test_values_in_the_memo_figures_have_labels(record: dict) -> None:
     assert {"fig-3-1", "fig-3-2", "fig-3-3", "fig-3-4"} <= figures, figures
 
 
+ATTITUDE_FILES = ["data/gyros.toml", "data/scenario.toml", "data/star_tracker.toml"]
+TRANSLATION_FILES = ["data/accelerometer.toml", "data/approach_nav.toml",
+                     "data/approach_nav_covariance.csv", "data/scenario.toml"]
+
+
+@pytest.mark.parametrize("label, function, files", [
+    ("fig-3-1", "nav.sigmas.attitude_curves", ATTITUDE_FILES),
+    ("fig-3-2", "nav.sigmas.translation_curves", TRANSLATION_FILES),
+    ("fig-3-3", "nav.sigmas.translation_curves", TRANSLATION_FILES),
+    ("fig-3-4", "nav.sigmas.translation_curves", TRANSLATION_FILES),
+])
+def test_memo_figures_name_their_model_and_its_data(record: dict, label: str, function: str,
+                                                    files: list[str]) -> None:
+    """Oracle: the memo's models. Figure 3.1 is eq. (1.1): gyros and star tracker;
+    Figures 3.2-3.4 are eq. (1.6) and the velocity formula: accelerometer and the
+    approach-navigation covariance (eq. 2.3); all on the scenario's time grid.
+    The figure is drawn by a presentation function, computed by the model."""
+    prov = record["figures"][label]["provenance"]
+    assert prov["function"] == function, prov.get("functions")
+    assert prov["data_files"] == files
+    assert prov["shown_by"]["function"] == "nav.book.figures." + (
+        "attitude_figure" if label == "fig-3-1" else "translation_figure")
+    assert (ROOT / prov["file"]).read_text().splitlines()[prov["line"] - 1].startswith(
+        "def " + function.rsplit(".", 1)[1])
+
+
+def test_memo_tables_name_a_nav_computation(record: dict) -> None:
+    """The 30-h tables of chapters 1-4 are computed by nav (not by the
+    presentation layer), from the data files of both models."""
+    labels = [k for k in record["tables"] if re.match(r"tab-[1-4]-", k)
+              and k not in ("tab-2-star-tracker", "tab-2-gyros", "tab-2-accelerometer", "tab-2-approach")]
+    assert {"tab-1-horizon", "tab-3-attitude", "tab-3-position", "tab-3-velocity", "tab-4-horizon"} <= set(labels)
+    for label in labels:
+        prov = record["tables"][label]["provenance"]
+        assert not prov["function"].startswith("nav.book."), (label, prov["function"])
+        assert set(ATTITUDE_FILES + TRANSLATION_FILES) <= set(prov["data_files"]), label
+    for label, name in [("tab-2-star-tracker", "star_tracker"), ("tab-2-gyros", "gyros"),
+                        ("tab-2-accelerometer", "accelerometer")]:
+        assert record["tables"][label]["provenance"]["data_files"] == [f"data/{name}.toml"], label
+
+
 def test_digests_are_the_files(record: dict) -> None:
     """Oracle: hashlib over the files of data/ and nav/ now."""
     for top in ("data", "nav"):

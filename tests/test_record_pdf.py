@@ -62,7 +62,10 @@ def test_provenance_lines_under_captions(text: list[str], html_dir: Path) -> Non
         pytest.skip("no figure or table is built through the chapter helper (nav.book.chapter) yet")
     whole = re.sub(r"\s+", "", " ".join(text))  # lines break inside long names
     for label, prov in items:
-        line = f"Computed by {prov['function']}"
+        functions = [f["function"] for f in prov.get("functions") or [prov]]
+        line = "Computed by " + ", ".join(functions)
         files = prov.get("data_files") or []
-        full = line + (" from " + ", ".join(files) if files else "") + "."
+        shown = (prov.get("shown_by") or {}).get("function")
+        full = (line + (" from " + ", ".join(files) if files else "")
+                + (f"; shown by {shown}" if shown and shown not in functions else "") + ".")
         assert re.sub(r"\s+", "", full) in whole, f"{label}: no provenance line {full!r} in the PDF"

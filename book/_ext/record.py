@@ -279,16 +279,29 @@ def _rel(docname: str, target: str) -> str:
     return posixpath.relpath(target, posixpath.dirname(docname) or ".")
 
 
+def _code_ref(app: Sphinx, docname: str, item: dict[str, Any], html: bool) -> nodes.Node:
+    """The name of a nav function, linked to its line in the site's source view."""
+    func = item.get("function", "?")
+    if html and item.get("file"):
+        uri = _rel(docname, f"{CODE_DIR}/{item['file']}.html") + f"#L-{item.get('line', 1)}"
+        return nodes.reference("", "", nodes.literal(func, func), refuri=uri, internal=True)
+    return nodes.literal(func, func)
+
+
+def provenance_functions(prov: dict[str, Any]) -> list[dict[str, Any]]:
+    """The computing functions of a provenance, the main one first."""
+    return prov.get("functions") or [{k: prov[k] for k in ("function", "file", "line") if k in prov}]
+
+
 def _provenance_line(app: Sphinx, docname: str, prov: dict[str, Any], html: bool) -> nodes.paragraph:
+    """"Computed by f[, g] from data/a.toml, ...; shown by h." (links in HTML)."""
     para = nodes.paragraph(classes=["record-provenance"])
     para += nodes.Text("Computed by ")
-    func = prov.get("function", "?")
-    module_file = prov.get("file")
-    if html and module_file:
-        uri = _rel(docname, f"{CODE_DIR}/{module_file}.html") + f"#L-{prov.get('line', 1)}"
-        para += nodes.reference("", "", nodes.literal(func, func), refuri=uri, internal=True)
-    else:
-        para += nodes.literal(func, func)
+    functions = provenance_functions(prov)
+    for i, item in enumerate(functions):
+        if i:
+            para += nodes.Text(", ")
+        para += _code_ref(app, docname, item, html)
     files = prov.get("data_files") or []
     if files:
         para += nodes.Text(" from ")
@@ -300,6 +313,10 @@ def _provenance_line(app: Sphinx, docname: str, prov: dict[str, Any], html: bool
                                         refuri=_rel(docname, f"{CODE_DIR}/{name}.html"), internal=True)
             else:
                 para += nodes.literal(name, name)
+    shown = prov.get("shown_by")
+    if shown and shown.get("function") not in {f.get("function") for f in functions}:
+        para += nodes.Text("; shown by ")
+        para += _code_ref(app, docname, shown, html)
     para += nodes.Text(".")
     return para
 
@@ -327,8 +344,12 @@ def _on_doctree_resolved(app: Sphinx, doctree: nodes.document, docname: str) -> 
             titles[0] += [nodes.Text(" "), link]
         prov = _provenance_up(table)
         if prov:
-            parent = table.parent
-            parent.insert(parent.index(table) + 1, _provenance_line(app, docname, prov, html))
+            parent, at = table.parent, table.parent.index(table) + 1
+            line = [_provenance_line(app, docname, prov, html)]
+            if not html:  # one page: a line split by a page break reads as two
+                line = [nodes.raw("", r"\begin{samepage}", format="latex"), *line,
+                        nodes.raw("", r"\end{samepage}", format="latex")]
+            parent[at:at] = line
     for fig in doctree.findall(nodes.figure):
         prov = _provenance_in(fig)
         if prov:

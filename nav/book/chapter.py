@@ -14,7 +14,16 @@ figures and tables reach the page through it, in one glue style:
   take a mapping key -> value);
 * ``C.figure(key, builder, *args, **kw)``: a matplotlib Figure glued as
   ``key`` (``{glue:figure}`` directive);
-* ``C.table(key, builder, *args, **kw)``: a table displayed in place.
+* ``C.table(key, builder, *args, **kw)``: a table displayed in place;
+* ``C.run(function, *args, **kw)``: ``function(*args, **kw)``, computed under
+  the call tracer (``nav.book.trace``). A result computed this way and later
+  given to ``C.figure`` or ``C.table`` (as an argument, or an item of a
+  tuple, list or dict argument) brings its provenance along: the figure
+  names the ``nav`` function that computed its curves and the data files that
+  function read, not only the presentation function that drew them. The
+  provenance of ``run``'s own inputs is joined in the same way (a table built
+  from ``C.R`` names ``nav.report.horizon_results``). ``C.R`` is computed
+  this way; so are the fields of a dataclass result (``curves.position_m``).
 
 Every glued or displayed output carries, besides myst-nb's ``scrapbook``
 metadata, ``{"nav": {...}}``: for numbers and texts ``key, value (SI float or
@@ -79,6 +88,7 @@ class Chapter:
 
     def __init__(self, data_dir: str | os.PathLike[str]) -> None:
         self.data_dir = Path(data_dir)
+        self._origins: dict[int, tuple[Any, dict[str, Any]]] = {}
 
     @cached_property
     def A(self) -> Any:  # noqa: N802 (the chapters' name for the assumptions)
@@ -92,7 +102,28 @@ class Chapter:
         """Results at the scenario horizon (``nav.report.horizon_results``)."""
         from .. import report
 
-        return report.horizon_results(self.A)
+        return self.run(report.horizon_results, self.A)
+
+    def run(self, function: Callable[..., Any], *args: Any, **kw: Any) -> Any:
+        """``function(*args, **kw)``, its provenance kept for the figures and
+        tables it feeds (module docstring)."""
+        result, prov = trace.run(function, *args, **kw)
+        prov = trace.merge(prov, self._inputs(args, kw), own_first=True)
+        if prov.get("function"):
+            for part in (result, *_parts(result)):  # the references keep the ids unique
+                self._origins.setdefault(id(part), (part, prov))
+        return result
+
+    def _inputs(self, args: tuple, kw: Mapping[str, Any]) -> list[dict[str, Any]]:
+        """Provenance of the arguments computed with ``run`` (argument order)."""
+        found: dict[int, dict[str, Any]] = {}
+        for value in (*args, *kw.values()):
+            items = value.values() if isinstance(value, dict) else value if isinstance(value, (tuple, list)) else ()
+            for v in (value, *items):
+                hit = self._origins.get(id(v))
+                if hit is not None and hit[0] is v:
+                    found.setdefault(id(v), hit[1])
+        return list(found.values())
 
     def num(self, key: str, value: Any, unit: str = "", digits: int = 4) -> None:
         """Glue ``value`` (SI) printed in ``unit`` (nothing is returned, so that a
@@ -149,6 +180,7 @@ class Chapter:
         from IPython.core.formatters import format_display_data
 
         fig, prov = trace.run(builder, *args, **kw)
+        prov = trace.merge(prov, self._inputs(args, kw))
         data, _ = format_display_data(fig)
         _publish(data, key, {"key": key, "kind": "figure", "provenance": prov}, glued=True)
 
@@ -157,8 +189,27 @@ class Chapter:
         from IPython.core.formatters import format_display_data
 
         tab, prov = trace.run(builder, *args, **kw)
+        prov = trace.merge(prov, self._inputs(args, kw))
         data, _ = format_display_data(tab)
         _publish(data, key, {"key": key, "kind": "table", "provenance": prov}, glued=False)
+
+
+def _parts(value: Any) -> list[Any]:
+    """The fields of a dataclass result (items of a tuple, list or dict): the
+    curves of a result given to a figure one by one. Scalars and strings are
+    left out (small numbers are shared objects: their id says nothing)."""
+    import dataclasses
+    import numbers
+
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        items = [getattr(value, f.name) for f in dataclasses.fields(value)]
+    elif isinstance(value, dict):
+        items = list(value.values())
+    elif isinstance(value, (tuple, list)):
+        items = list(value)
+    else:
+        items = []
+    return [v for v in items if not isinstance(v, (numbers.Number, str, bytes, type(None)))]
 
 
 def _is_int(value: Any) -> bool:

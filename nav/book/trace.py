@@ -4,21 +4,33 @@
 records, from what actually ran (nothing is declared by hand):
 
 * ``function``, ``file``, ``line``: the ``nav`` function that computed the
-  result (``builder`` itself when it is a function of ``nav``, the
-  presentation layer ``nav.book`` included; else the first ``nav`` function
-  it called), its source file relative to the repository and the line of its
-  ``def``. Only what runs inside the call is seen: a builder given results
-  computed before (curves, not the assumptions) reads no data file;
-* ``calls``: every ``nav`` function called while it ran (a profile hook,
-  ``sys.setprofile``; the presentation layer ``nav.book`` itself excluded);
+  result, its source file relative to the repository and the line of its
+  ``def``: ``builder`` itself when it is a ``nav`` function outside the
+  presentation layer; else the ``nav`` function called inside it that took the
+  most time; else ``builder`` when it is a presentation function of
+  ``nav.book`` that computed nothing (it only drew results computed before);
+* ``shown_by``: the presentation function (``nav.book``) when ``builder`` is
+  one, as ``{function, file, line}``;
+* ``calls``: every ``nav`` function called while it ran (``cProfile``, the C
+  profiler, so that the figures' many matplotlib calls cost little; the
+  presentation layer ``nav.book`` itself excluded);
 * ``data_files``: the ``data/`` files behind the assumptions it read. While
-  the builder runs, reads of the fields of the ``nav.data`` dataclasses are
-  recorded (a temporary ``__getattribute__`` on those classes). A record read
-  is attributed to the TOML file that defines most of its fields as keys;
-  reading a field that no key defines (a covariance matrix) adds the files
-  the record names (``covariance_file``);
+  the builder runs, reads of the fields of the dataclasses of the data loaders
+  (``nav.data``, ``nav.scenario_data``) are recorded (a temporary
+  ``__getattribute__`` on those classes). A record read is attributed to the
+  TOML file named after its class (``Mars`` -> ``mars.toml``), else to the
+  one that defines most of its fields as keys; reading a field that no key
+  defines (a covariance matrix) adds the files the record names
+  (``covariance_file``);
 * ``curves`` (figures only): the data of every line drawn, per axes: label,
   x and y, as the figure shows them.
+
+Results computed before the builder runs (curves given to a figure) carry
+their own provenance when they were computed through ``run`` too: ``merge``
+joins the provenance of a builder with that of its inputs (the chapter helper
+``nav.book.chapter`` does, for the inputs it computed with ``C.run``); the
+computing functions are then listed in ``functions``, the first one also as
+``function``.
 
 ``nav`` itself is untouched: the tracer only observes calls and attribute
 reads, and restores everything when the builder returns or raises. A builder
@@ -27,18 +39,23 @@ that calls nothing in ``nav`` has the empty provenance ``{}``.
 
 from __future__ import annotations
 
+import cProfile
 import dataclasses
 import inspect
 import os
 import re
 import sys
 import threading
+import types
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterable
 
 NAV_DIR = Path(__file__).resolve().parent.parent
 ROOT = NAV_DIR.parent
 BOOK_DIR = Path(__file__).resolve().parent
+DATA_MODULES = ("nav.data", "nav.scenario_data")
+"""The modules whose dataclasses hold what the data files say (the loaders)."""
+_DATA_PREFIXES = tuple(m + "." for m in DATA_MODULES)
 _LOCK = threading.Lock()
 
 
@@ -46,8 +63,7 @@ _IN_NAV: dict[str, bool] = {}
 
 
 def _in_nav(filename: str) -> bool:
-    """Whether ``filename`` is a nav module outside the presentation layer (cached:
-    the profile hook asks this for every call while a builder runs)."""
+    """Whether ``filename`` is a nav module outside the presentation layer (cached)."""
     known = _IN_NAV.get(filename)
     if known is None:
         path = Path(filename).resolve()
@@ -59,28 +75,36 @@ def _where(code: Any) -> tuple[str, int]:
     return Path(code.co_filename).resolve().relative_to(ROOT).as_posix(), code.co_firstlineno
 
 
-def _qualname(frame: Any) -> str:
-    module = frame.f_globals.get("__name__", "?")
-    return f"{module}.{getattr(frame.f_code, 'co_qualname', frame.f_code.co_name)}"
+def _code_name(code: types.CodeType) -> str:
+    """``nav.module.Qual.name`` of a code object of the repository."""
+    module = Path(code.co_filename).resolve().relative_to(ROOT).with_suffix("").as_posix()
+    module = module.replace("/", ".").removesuffix(".__init__")
+    return f"{module}.{getattr(code, 'co_qualname', code.co_name)}"
 
 
 class _Recorder:
-    """Calls into nav and reads of nav.data fields while a builder runs."""
+    """Calls into nav (from a cProfile run) and reads of data fields while a builder runs."""
 
     def __init__(self) -> None:
         self.calls: dict[str, tuple[str, int]] = {}
-        self.first: str | None = None
+        self.main: str | None = None
         self.reads: dict[int, tuple[Any, set[str]]] = {}
         self.data_dirs: set[Path] = set()
 
-    def profile(self, frame: Any, event: str, arg: Any) -> None:
-        if event != "call":  # c_call, return, ...: the cheapest test first
-            return
-        if _in_nav(frame.f_code.co_filename) and frame.f_code.co_name != "<module>":
-            name = _qualname(frame)
-            if name not in self.calls:
-                self.calls[name] = _where(frame.f_code)
-                self.first = self.first or name
+    def calls_from(self, profile: cProfile.Profile) -> None:
+        """The nav functions of a profile; ``main`` the one with the most time
+        (the data records' own properties and methods left out)."""
+        best = -1.0
+        for entry in profile.getstats():
+            code = entry.code
+            if not isinstance(code, types.CodeType) or code.co_name == "<module>":
+                continue
+            if not _in_nav(code.co_filename):
+                continue
+            name = _code_name(code)
+            self.calls[name] = _where(code)
+            if entry.totaltime > best and not name.startswith(_DATA_PREFIXES):
+                best, self.main = entry.totaltime, name  # reading a record computes nothing
 
     def read(self, obj: Any, name: str) -> None:
         if name.startswith("_"):
@@ -93,11 +117,13 @@ class _Recorder:
 
 
 def _data_classes() -> list[type]:
-    data = sys.modules.get("nav.data")
-    if data is None:
-        return []
-    return [c for c in vars(data).values()
-            if isinstance(c, type) and dataclasses.is_dataclass(c) and c.__module__ == data.__name__]
+    found = []
+    for name in DATA_MODULES:
+        module = sys.modules.get(name)
+        if module is not None:
+            found += [c for c in vars(module).values() if isinstance(c, type)
+                      and dataclasses.is_dataclass(c) and c.__module__ == module.__name__]
+    return found
 
 
 def _watch(recorder: _Recorder) -> list[tuple[type, Any]]:
@@ -133,7 +159,11 @@ def _data_dir(recorder: _Recorder) -> Path:
 
 
 def _owner(obj: Any, tomls: dict[Path, set[str]]) -> Path | None:
-    """The TOML file that defines most of the fields of ``obj`` as keys."""
+    """The TOML file named after the class of ``obj``, else the one that
+    defines most of its fields as keys."""
+    named = [p for p in tomls if p.stem == type(obj).__name__.lower()]
+    if named:
+        return named[0]
     fields = {f.name for f in dataclasses.fields(obj)}
     best = max(tomls, key=lambda p: len(fields & tomls[p]), default=None)
     return best if best is not None and fields & tomls[best] else None
@@ -179,32 +209,72 @@ def _builder_where(builder: Callable[..., Any]) -> tuple[str, str, int] | None:
     code = getattr(inspect.unwrap(builder), "__code__", None)
     if code is None or not Path(code.co_filename).resolve().is_relative_to(NAV_DIR):
         return None
-    name = f"{builder.__module__}.{builder.__qualname__}"
-    return (name, *_where(code))
+    return (f"{builder.__module__}.{builder.__qualname__}", *_where(code))
+
+
+def _traced(recorder: _Recorder, builder: Callable[..., Any], args: Any, kw: Any) -> Any:
+    with _LOCK:
+        patched = _watch(recorder)
+        profile = cProfile.Profile()
+        try:
+            profile.enable()
+            try:
+                return builder(*args, **kw)
+            finally:
+                profile.disable()
+        finally:
+            _unwatch(patched)
+            recorder.calls_from(profile)
 
 
 def run(builder: Callable[..., Any], *args: Any, **kw: Any) -> tuple[Any, dict[str, Any]]:
     """``(builder(*args, **kw), provenance)`` (module docstring)."""
     recorder = _Recorder()
-    with _LOCK:
-        previous = sys.getprofile()
-        patched = _watch(recorder)
-        sys.setprofile(recorder.profile)
-        try:
-            result = builder(*args, **kw)
-        finally:
-            sys.setprofile(previous)
-            _unwatch(patched)
+    result = _traced(recorder, builder, args, kw)
     where = _builder_where(builder)
-    if where is None and recorder.first is not None:
-        where = (recorder.first, *recorder.calls[recorder.first])
     provenance: dict[str, Any] = {}
+    if where is not None and Path(where[1]).parts[:2] == ("nav", "book"):
+        provenance["shown_by"] = dict(zip(("function", "file", "line"), where))
+        if recorder.main is not None:
+            where = (recorder.main, *recorder.calls[recorder.main])
+    elif where is None and recorder.main is not None:
+        where = (recorder.main, *recorder.calls[recorder.main])
     if recorder.calls:
         provenance["calls"] = sorted(recorder.calls)
+    if recorder.calls or recorder.reads:
         provenance["data_files"] = _data_files(recorder)
     if where is not None:
         provenance.update(function=where[0], file=where[1], line=where[2])
+        provenance["functions"] = [dict(zip(("function", "file", "line"), where))]
     curves = figure_curves(result)
     if curves is not None:
         provenance["curves"] = curves
     return result, provenance
+
+
+def merge(provenance: dict[str, Any], inputs: Iterable[dict[str, Any]],
+          own_first: bool = False) -> dict[str, Any]:
+    """``provenance`` of a builder joined with that of the results it was given.
+
+    The computing functions are those of the inputs, the one that made the
+    most ``nav`` calls first (the time grid given to a figure beside its curves
+    is an input too, not the computation the figure shows; ties in argument
+    order), then the builder's own when it computed something itself (with
+    ``own_first``, the builder's own first: a computation given results
+    computed before); the calls and data files are the union of all.
+    """
+    inputs = sorted((p for p in inputs if p.get("function")), key=lambda p: -len(p.get("calls", [])))
+    if not inputs:
+        return provenance
+    out = dict(provenance)
+    own = provenance.get("functions", []) if "calls" in provenance else []
+    functions: list[dict[str, Any]] = []
+    upstream = [f for p in inputs for f in p.get("functions", [])]
+    for item in (own + upstream if own_first else upstream + own):
+        if item not in functions:
+            functions.append(item)
+    out["functions"] = functions
+    out.update(functions[0])
+    out["calls"] = sorted({c for p in [provenance, *inputs] for c in p.get("calls", [])})
+    out["data_files"] = sorted({f for p in [provenance, *inputs] for f in p.get("data_files", [])})
+    return out
