@@ -12,9 +12,8 @@ import math
 import os
 import sys
 
-from . import entry_trades, scenario_data, units
+from . import scenario_data, units
 from .data import DEFAULT_DATA_DIR, DataError, load
-from .report import format_report, horizon_results
 from .schema import MAX_HORIZON_H
 
 
@@ -45,6 +44,11 @@ def main(argv: list[str] | None = None) -> int:
     except DataError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    # the models (scipy) are imported once the data are known good: a bad
+    # file is reported in a tenth of the time (the data check of every build)
+    from . import entry_trades
+    from .report import format_report, horizon_results
+
     t_s = None if args.hours is None else args.hours * units.HOUR
     try:
         results = horizon_results(assumptions, t_s)
