@@ -158,7 +158,7 @@ system-deps: ## install the Debian packages of apt.txt if a tool is missing
 	fi
 
 # --- the book ----------------------------------------------------------------
-# 1. data check (python -m nav report), once per build, only when nav/ or data/
+# 1. data check (python -m nav check), once per build, only when nav/ or data/
 #    changed;
 # 2. preexec.py executes the chapters missing from the execution cache, in
 #    parallel worker processes, and is the cache's only writer; it drops the
@@ -177,8 +177,8 @@ $(shell [ -f $(HTML_DIR)/index.html ] || rm -f $(STAMPS)/html)
 .PRECIOUS: $(PDF)
 
 $(STAMPS)/data: $(NAV_SRC) $(DATA) $(ENV_STAMP) | build-deps
-	@echo "==> checking data/ (python -m nav report)"
-	@$(PY) -m nav report --data data >/dev/null
+	@echo "==> checking data/ (python -m nav check)"
+	@$(PY) -m nav check --data data
 	@touch $@
 
 $(STAMPS)/executed: $(INPUTS) $(STAMPS)/data
@@ -209,8 +209,14 @@ $(PDF): $(STAMPS)/executed
 # --- checks ------------------------------------------------------------------
 test: $(ENV_STAMP) | system-deps ## run all tests (builds the real book first)
 	@$(MAKE) all
-	@echo "==> running the test suite"
-	$(PY) -m pytest
+	@echo "==> running the test suite ($(TEST_JOBS) workers, one test file per worker)"
+	$(PY) -m pytest $(PYTEST_PARALLEL)
+
+# The test files run side by side (pytest-xdist), a file per worker so that its
+# module fixtures (a scratch build) are made once; TEST_JOBS=1 runs them in turn.
+TEST_JOBS ?= auto
+PYTEST_PARALLEL = $(if $(filter 1,$(TEST_JOBS)),,-n $(TEST_JOBS) --dist loadfile)
+export PYTEST_PARALLEL
 
 bench: $(ENV_STAMP) | system-deps ## benchmark the build and the nav kernels
 	$(PY) bench/bench_build.py --json _build/bench.json

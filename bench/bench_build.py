@@ -185,11 +185,12 @@ def data_edit(repo: Path, checks: list[str]) -> dict[str, Any] | None:
 
 def test_suite() -> dict[str, Any]:
     py = ROOT / ".venv" / "bin" / "python"
-    print("==> test suite: make all in the repository (not timed), then pytest", flush=True)
+    print("==> test suite: make all in the repository (not timed), then pytest as `make test` runs it", flush=True)
     subprocess.run(["make", "-s", "all"], cwd=ROOT, env=clean_env(), capture_output=True, timeout=3600)
     before = load()
     t0 = time.perf_counter()
-    proc = subprocess.run([str(py), "-m", "pytest", "-q", "-p", "no:cacheprovider"], cwd=ROOT,
+    parallel = os.environ.get("PYTEST_PARALLEL", "-n auto --dist loadfile").split()  # as `make test`
+    proc = subprocess.run([str(py), "-m", "pytest", "-q", "-p", "no:cacheprovider", *parallel], cwd=ROOT,
                           env=clean_env(), capture_output=True, text=True, timeout=3600)
     seconds = time.perf_counter() - t0
     summary = (proc.stdout.strip().splitlines() or [""])[-1]

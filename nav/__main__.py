@@ -1,4 +1,9 @@
-"""Command line: ``python -m nav report [--json] [--data DIR] [--hours H]``.
+"""Command line: ``python -m nav report [--json] [--data DIR] [--hours H]``,
+``python -m nav check [--data DIR]``.
+
+``check`` reads and validates every data file (the assumptions, the physics
+files, the assumed velocity random walk) and computes nothing: the data check
+of the build, a tenth of a second.
 
 Bad input data prints one line ``error: <file>: <field>: <what>`` on stderr and
 exits with status 2.
@@ -36,11 +41,18 @@ def main(argv: list[str] | None = None) -> int:
     rep.add_argument("--json", action="store_true", help="print machine-readable JSON")
     rep.add_argument("--data", default=str(DEFAULT_DATA_DIR), help="data directory (default: %(default)s)")
     rep.add_argument("--hours", type=_hours, default=None, help="time after separation (h); default: the scenario horizon")
+    chk = sub.add_parser("check", help="validate the data files, compute nothing")
+    chk.add_argument("--data", default=str(DEFAULT_DATA_DIR), help="data directory (default: %(default)s)")
     args = parser.parse_args(argv)
 
     try:
         assumptions = load(args.data)
         physics = scenario_data.load(args.data)
+        if args.command == "check":
+            from . import vrw
+
+            vrw.load(assumptions.data_dir)
+            return 0
     except DataError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

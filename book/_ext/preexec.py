@@ -387,9 +387,21 @@ class Run:
     failed: list[str] = field(default_factory=list)
 
 
+WORK_CALLS = ("C.figure(", "C.table(", "C.run(")
+"""What a chapter's cost is guessed from before it has ever run: its calls of
+the chapter helper that compute or render (a cold build has no timings)."""
+
+
+def _guess(chapter: Chapter) -> int:
+    code = "".join(c.source for c in chapter.nb.cells if c.cell_type == "code")
+    return sum(code.count(w) for w in WORK_CALLS)
+
+
 def order(todo: list[Chapter], timings: dict[str, float]) -> list[Chapter]:
-    """Longest first (by the last recorded execution time), so two workers finish together."""
-    return sorted(todo, key=lambda c: -timings.get(str(c.path), 0.0))
+    """Longest first, so two workers finish together: by the last recorded
+    execution time; chapters never timed (a cold build) first, by ``_guess``."""
+    return sorted(todo, key=lambda c: (str(c.path) in timings, -timings.get(str(c.path), 0.0),
+                                       -_guess(c)))
 
 
 def run(book: Book, cache, todo: list[Chapter], jobs: int, digests: Digests) -> Run:
