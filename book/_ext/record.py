@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import csv
 import io
+import hashlib
 import json
 import os
 import posixpath
@@ -365,10 +366,26 @@ def _data_dir(app: Sphinx) -> Path:
 
 
 def _nav_report(app: Sphinx) -> Any:
-    env = {**os.environ, "PYTHONPATH": str(_root(app))}
-    out = subprocess.run([sys.executable, "-m", "nav", "report", "--json", "--data", str(_data_dir(app))],
-                         cwd=_root(app), env=env, capture_output=True, text=True, check=True)
-    return record_reader.normalize_report(json.loads(out.stdout), _root(app))
+    """``python -m nav report --json``, run again only when nav/, data/, the lock
+    or the interpreter changed (the result kept beside the output, by digest)."""
+    root, data = _root(app), _data_dir(app)
+    h = hashlib.sha256(f"{sys.version}\0{data.resolve()}\0".encode())
+    for p in [*sorted((root / "nav").rglob("*.py")), *sorted(data.rglob("*")), root / "uv.lock"]:
+        if p.is_file() and "__pycache__" not in p.parts:
+            h.update(p.as_posix().encode() + b"\0" + hashlib.sha256(p.read_bytes()).digest())
+    cache = Path(app.outdir).parent / ".nav-report.json"
+    try:
+        kept = json.loads(cache.read_text(encoding="utf-8"))
+        if kept.get("key") == h.hexdigest():
+            return record_reader.normalize_report(kept["report"], root)
+    except (OSError, ValueError, KeyError):
+        pass
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    out = subprocess.run([sys.executable, "-m", "nav", "report", "--json", "--data", str(data)],
+                         cwd=root, env=env, capture_output=True, text=True, check=True)
+    report = json.loads(out.stdout)
+    cache.write_text(json.dumps({"key": h.hexdigest(), "report": report}), encoding="utf-8")
+    return record_reader.normalize_report(report, root)
 
 
 def build_record(app: Sphinx) -> dict[str, Any]:

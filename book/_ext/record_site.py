@@ -35,26 +35,65 @@ def _root(app: Sphinx) -> Path:
     return Path(app.srcdir).resolve().parent
 
 
-def _code_pages(app: Sphinx) -> Any:
-    """Highlighted copies of nav/*.py and data/* (the provenance links' targets)."""
+CODE_PAGE = """<!DOCTYPE html>
+<html lang="en" data-theme="light">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{title}</title>
+<link rel="stylesheet" href="{up}_static/pygments.css">
+<style>
+body {{ font-family: system-ui, sans-serif; margin: 1.5rem auto; max-width: 60rem; padding: 0 1rem; }}
+pre {{ font-size: 0.85rem; line-height: 1.35; overflow-x: auto; }}
+.highlight .linenos {{ color: #888; user-select: none; padding-right: 1em; }}
+</style>
+</head>
+<body>
+<p><a href="{up}index.html">EM-3455-00-005</a> · source view</p>
+<h1>{title}</h1>
+{body}
+</body>
+</html>
+"""
+"""A source page: standalone (the theme's page template cost 1.5 s for the 60-odd
+files on every build), with the site's highlighting style and line anchors."""
+CODE_MANIFEST = ".digests.json"
+
+
+def write_code_pages(app: Sphinx, out: Path) -> set[str]:
+    """Highlighted copies of nav/*.py and data/* in ``out/_code`` (the provenance
+    links' targets, offline); a page is written again only when its file
+    changed (the manifest keeps the digest of each). Returns the pages."""
+    import json
+
     from pygments import highlight
     from pygments.formatters import HtmlFormatter
-    from pygments.lexers import get_lexer_for_filename, TextLexer
+    from pygments.lexers import TextLexer, get_lexer_for_filename
 
-    root = _root(app)
-    files = [p for top in ("nav", "data") for p in record_reader.file_digests(root, top)]
-    for rel in files:
+    root, code_dir = _root(app), out / CODE_DIR
+    manifest = code_dir / CODE_MANIFEST
+    try:
+        old = json.loads(manifest.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        old = {}
+    files = {rel: d for top in ("nav", "data") for rel, d in record_reader.file_digests(root, top).items()}
+    formatter = HtmlFormatter(linenos="inline", lineanchors="L", anchorlinenos=True, cssclass="highlight")
+    for rel, digest in files.items():
+        page = code_dir / f"{rel}.html"
+        if old.get(rel) == digest and page.is_file():
+            continue
         code = (root / rel).read_text(encoding="utf-8")
         try:
             lexer = get_lexer_for_filename(rel, code)
         except Exception:  # noqa: BLE001 - unknown suffix: plain text
             lexer = TextLexer()
-        body = highlight(code, lexer, HtmlFormatter(linenos="inline", lineanchors="L",
-                                                     anchorlinenos=True, cssclass="highlight"))
-        context = {"title": rel, "body": f"<h1>{rel}</h1>\n{body}", "parents": [],
-                   "display_toc": False}
-        app.__dict__.setdefault("record_code_pages", set()).add(f"{CODE_DIR}/{rel}.html")
-        yield f"{CODE_DIR}/{rel}", context, "page.html"
+        page.parent.mkdir(parents=True, exist_ok=True)
+        up = "../" * len(Path(rel).parts)  # _code/ and the folders of rel
+        page.write_text(CODE_PAGE.format(title=rel, up=up, body=highlight(code, lexer, formatter)),
+                        encoding="utf-8")
+    code_dir.mkdir(parents=True, exist_ok=True)
+    manifest.write_text(json.dumps(files, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    return {f"{CODE_DIR}/{rel}.html" for rel in files}
 
 
 # --------------------------------------------------------------------------
@@ -154,7 +193,7 @@ def publish(app: Sphinx, out: Path) -> None:
         shutil.copyfile(pdf, out / pdf.name)
     if CHANGES_DOC not in app.env.found_docs:
         (out / f"{CHANGES_DOC}.html").unlink(missing_ok=True)
-    written = app.__dict__.get("record_code_pages", set())
+    written = write_code_pages(app, out)
     for page in (out / CODE_DIR).rglob("*.html"):  # sources since removed from nav/ or data/
         if page.relative_to(out).as_posix() not in written:
             page.unlink()
@@ -164,4 +203,3 @@ def connect(app: Sphinx) -> None:
     app.connect("config-inited", _on_config_inited, priority=850)
     app.connect("config-inited", _on_config_inited_changes, priority=950)
     app.connect("html-page-context", _on_html_page_context, priority=600)
-    app.connect("html-collect-pages", _code_pages)
