@@ -34,3 +34,16 @@ def pdf_path() -> Path:
     if not PDF_PATH.is_file():
         pytest.skip(f"no built PDF ({PDF_PATH.relative_to(ROOT)}): run `make pdf` first")
     return PDF_PATH
+
+
+# The test files that build a book (a scratch copy, minutes) run first: with
+# the files spread over workers (`make test`: pytest-xdist, a file per worker)
+# a long build started last would finish alone. Longest first; the order of
+# the other files is kept.
+FIRST = ("test_diff.py", "test_pipeline_pdf.py", "test_pipeline.py", "test_what_if.py", "test_bad_input_build.py")
+
+
+def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config,
+                                  items: list[pytest.Item]) -> None:
+    rank = {name: i for i, name in enumerate(FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(FIRST)))
