@@ -432,14 +432,30 @@ def run(book: Book, cache, todo: list[Chapter], jobs: int, digests: Digests) -> 
                 timings[str(ch.path)] = res["seconds"]
                 outcome.executed.append(ch.path.name)
                 print(f"    {ch.path}: Executed notebook in {res['seconds']:.2f} seconds", flush=True)
-        except BaseException:
-            for proc in list(getattr(pool, "_processes", {}).values()):
-                with contextlib.suppress(Exception):
-                    proc.terminate()
-            pool.shutdown(wait=False, cancel_futures=True)
-            raise
+        except BaseException as exc:
+            _abandon(pool, exc)
     timings_file.write_text(json.dumps(timings, indent=1, sort_keys=True) + "\n")
     return outcome
+
+
+def _abandon(pool: cf.ProcessPoolExecutor, exc: BaseException) -> None:
+    """Interrupted (SIGINT/SIGTERM) or failed while chapters run: kill the
+    workers (SIGKILL: they hold nothing of the cache, which only this process
+    writes, between whole entries) and exit at once. A worker that had caught
+    the signal itself could hang in its exit handlers, and the interpreter's
+    exit would wait for it (joining the pool) while this process holds the
+    build lock: the next ``make`` waited for ever. Their kernels exit when
+    their parent is gone (ipykernel's parent poller)."""
+    for proc in list(getattr(pool, "_processes", {}).values()):
+        with contextlib.suppress(Exception):
+            proc.kill()
+    pool.shutdown(wait=False, cancel_futures=True)
+    if not isinstance(exc, (KeyboardInterrupt, SystemExit)):
+        raise exc
+    code = 130 if isinstance(exc, KeyboardInterrupt) else exc.code if isinstance(exc.code, int) else 1
+    print(f"==> interrupted: {len(getattr(pool, '_processes', None) or {})} chapter workers stopped", flush=True)
+    sys.stderr.flush()
+    os._exit(code)
 
 
 def _sigterm(signum, frame):
