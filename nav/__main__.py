@@ -19,7 +19,7 @@ import sys
 
 from . import scenario_data, units
 from .data import DEFAULT_DATA_DIR, DataError, load
-from .schema import MAX_HORIZON_H
+from .schema import MAX_HORIZON_H, reject_unknown_files
 
 
 def _hours(text: str) -> float:
@@ -32,6 +32,16 @@ def _hours(text: str) -> float:
     if value > MAX_HORIZON_H:
         raise argparse.ArgumentTypeError(f"at most {MAX_HORIZON_H:g} h (the longest horizon data/ may ask for), got {text!r}")
     return value
+
+
+def _files_read(assumptions, vrw) -> set[str]:
+    """The names of the data files the loaders read (their own constants, and
+    the covariance file that approach_nav.toml names)."""
+    from . import data
+
+    return {data.STAR_TRACKER_FILE, data.GYROS_FILE, data.ACCELEROMETER_FILE, data.APPROACH_NAV_FILE,
+            data.SCENARIO_FILE, assumptions.approach_nav.covariance_file, scenario_data.MARS_FILE,
+            scenario_data.APPROACH_FILE, scenario_data.AEROPASS_FILE, vrw.DATA_FILE}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -48,9 +58,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         assumptions = load(args.data)
         physics = scenario_data.load(args.data)
-        if args.command == "check":
-            from . import vrw
+        from . import vrw
 
+        reject_unknown_files(assumptions.data_dir, _files_read(assumptions, vrw))
+        if args.command == "check":
             vrw.load(assumptions.data_dir)
             return 0
     except DataError as exc:

@@ -129,6 +129,27 @@ def suggestion(word: str, known: Iterable[str]) -> str:
     return f" (did you mean {by_lower[close[0]]!r}?)" if close else ""
 
 
+EDITOR_LEFTOVERS = ("~", ".bak", ".swp", ".orig")
+"""Endings of files an editor or a merge leaves beside a data file: not data."""
+
+
+def reject_unknown_files(data_dir: Path, known: Iterable[str]) -> None:
+    """DataError naming a file of ``data_dir`` that no loader reads.
+
+    A misspelt file name beside the real one (``gyro.toml`` next to
+    ``gyros.toml``) is read by nobody: the book would use the real file while
+    its author believes it used theirs. Hidden files, folders and editor
+    leftovers (``EDITOR_LEFTOVERS``) are left alone.
+    """
+    known = set(known)
+    for path in sorted(Path(data_dir).iterdir()):
+        name = path.name
+        if name in known or name.startswith(".") or not path.is_file() or name.endswith(EDITOR_LEFTOVERS):
+            continue
+        raise DataError(path, "(file)", "unknown data file: no part of the book reads it"
+                        + (suggestion(name, known) or f" (the files read are {', '.join(sorted(known))})"))
+
+
 _NOISE_FREE = (" (a noise-free sensor is outside the model: the steady-state filter and the comparisons "
                "with the memo divide by this noise; for a what-if use a small value, e.g. 1e-6 of the spec)")
 

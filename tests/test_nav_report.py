@@ -181,3 +181,38 @@ def test_cli_hours_beyond_the_longest_horizon_is_refused():
     assert p.returncode == 2 and "Traceback" not in p.stderr
     assert f"at most {MAX_HORIZON_H:g} h" in p.stderr
     assert run("report", "--hours", repr(MAX_HORIZON_H)).returncode == 0
+
+
+@pytest.mark.parametrize("command", ["check", "report"])
+def test_cli_unknown_data_file_is_an_error(tmp_path, command):
+    """A misspelt file beside the real one (gyro.toml next to gyros.toml) is read
+    by nobody: one line naming it, with the closest known name; exit 2. Editor
+    leftovers and hidden files are not data."""
+    import shutil
+
+    d = tmp_path / "data"
+    shutil.copytree(ROOT / "data", d)
+    (d / "gyros.toml~").write_text("leftover")
+    (d / ".DS_Store").write_text("")
+    assert run(command, "--data", str(d)).returncode == 0
+    shutil.copy(d / "gyros.toml", d / "gyro.toml")
+    p = run(command, "--data", str(d))
+    lines = p.stderr.strip().splitlines()
+    assert p.returncode == 2 and len(lines) == 1, p.stderr
+    assert lines[0] == (f"error: {d / 'gyro.toml'}: (file): unknown data file: no part of the book "
+                        "reads it (did you mean 'gyros.toml'?)")
+
+
+def test_cli_check_validates_without_computing(tmp_path):
+    """`nav check` (the build's data check) exits 0 on the shipped data and 2
+    with the loader's one line on a bad value, like `nav report`."""
+    import shutil
+
+    assert run("check").returncode == 0 and run("check").stdout == ""
+    d = tmp_path / "data"
+    shutil.copytree(ROOT / "data", d)
+    text = (d / "velocity_random_walk.toml").read_text()
+    (d / "velocity_random_walk.toml").write_text(text + "\ntypo_key = 1\n")
+    p = run("check", "--data", str(d))
+    assert p.returncode == 2 and "typo_key" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert p.stderr == run("report", "--data", str(d)).stderr
