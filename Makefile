@@ -58,7 +58,7 @@ STAGE_OUT  := $(STAGE)/_build
 STAMPS     := _build/.stamps
 HTML_DIR   := _build/html
 PDF_NAME   := em-3455-00-005.pdf
-PDF        := _build/pdf/$(PDF_NAME)
+PDF_FILE   := _build/pdf/$(PDF_NAME)
 
 BOOK_SRC := $(shell find book -type f \( -name '*.md' -o -name '*.bib' -o -name '*.py' -o -name '*.css' \) -not -path '*/__pycache__/*' -not -path '*/_build/*')
 NAV_SRC  := $(shell find nav -type f -name '*.py' -not -path '*/__pycache__/*')
@@ -111,15 +111,15 @@ PKG_MANAGER  ?=
 LOCKED := mkdir -p _build && exec $(if $(wildcard $(PY)),$(PY),$(PYTHON)) -I -S book/_ext/buildlock.py _build/.lock $(MAKE) -s
 
 all: ## build the HTML site and the PDF (default)
-	@$(LOCKED) -j2 $(STAMPS)/html $(PDF)
+	@$(LOCKED) -j2 $(STAMPS)/html $(PDF_FILE)
 	@echo "HTML: $(HTML_DIR)/index.html"
-	@echo "PDF:  $(PDF)"
+	@echo "PDF:  $(PDF_FILE)"
 
 html: ## build the HTML site into _build/html
 	@$(LOCKED) $(STAMPS)/html
 
 pdf: ## build the PDF into _build/pdf
-	@$(LOCKED) $(PDF)
+	@$(LOCKED) $(PDF_FILE)
 
 help: ## list the targets
 	@grep -hE '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 14
@@ -174,7 +174,7 @@ LATEX_OUT := $(STAGE_PDF)/_build/latex
 PUBLISH   := $(PY) book/_ext/publish.py --verify $(CURDIR)
 # a site deleted by hand is built again
 $(shell [ -f $(HTML_DIR)/index.html ] || rm -f $(STAMPS)/html)
-.PRECIOUS: $(PDF)
+.PRECIOUS: $(PDF_FILE)
 
 $(STAMPS)/data: $(NAV_SRC) $(DATA) $(ENV_STAMP) | build-deps
 	@echo "==> checking data/ (python -m nav check)"
@@ -197,13 +197,13 @@ $(STAMPS)/html-stage: $(STAMPS)/executed
 
 $(STAMPS)/html: $(STAMPS)/html-stage
 	@echo "==> publishing $(HTML_DIR)"
-	@mode=$$(cat $<); $(PUBLISH) $(if $(HTML_ENV),$$( [ "$$mode" = none ] || echo --pdf $(PDF)),$$( [ "$$mode" != pending ] || echo --pdf $(PDF))) $(STAGE_OUT)/html $(HTML_DIR)
+	@mode=$$(cat $<); $(PUBLISH) $(if $(HTML_ENV),$$( [ "$$mode" = none ] || echo --pdf $(PDF_FILE)),$$( [ "$$mode" != pending ] || echo --pdf $(PDF_FILE))) $(STAGE_OUT)/html $(HTML_DIR)
 	@touch $@
 
-$(PDF): $(STAMPS)/executed
+$(PDF_FILE): $(STAMPS)/executed
 	@echo "==> building PDF (LaTeX via xelatex)"
 	@$(JB) --path-output $(STAGE_PDF) $(JB_FLAGS) --builder pdflatex 2>&1 | tee $(STAGE)/pdf.log | $(LOG_FILTER)
-	@echo "==> publishing $(PDF)"
+	@echo "==> publishing $(PDF_FILE)"
 	@$(PUBLISH) $(LATEX_OUT)/$(PDF_NAME) $@
 
 # --- checks ------------------------------------------------------------------

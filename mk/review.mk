@@ -11,9 +11,9 @@
 # copies it in and checks its digest (publish.py --pdf). A failed PDF build
 # publishes no site, and a stage left "pending" by it is built again by a
 # `make html` alone (which links the last PDF of these sources, or none).
-ifneq ($(filter $(PDF),$(MAKECMDGOALS)),)
-HTML_ENV := BOOK_PDF_PENDING=$(PDF)
-$(STAMPS)/html: $(PDF)
+ifneq ($(filter $(PDF_FILE),$(MAKECMDGOALS)),)
+HTML_ENV := BOOK_PDF_PENDING=$(PDF_FILE)
+$(STAMPS)/html: $(PDF_FILE)
 $(shell [ "$$(cat $(STAMPS)/html-stage 2>/dev/null)" != none ] || rm -f $(STAMPS)/html-stage)
 else
 HTML_ENV :=

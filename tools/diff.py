@@ -104,7 +104,8 @@ def _figures(d: cmp.Diff, base: dict, new: dict) -> list[str]:
             if len(c["x"]) > 1:
                 ax.loglog(c["x"], c["y"], "k--", lw=0.8)
         ax.set_xlabel("x as drawn (new: solid, " + base["revision"] + ": dashed)")
-        ax.legend(fontsize=7)
+        if any(not str(line.get_label()).startswith("_") for line in ax.get_lines()):
+            ax.legend(fontsize=7)
         for ext in ("svg", "pdf"):
             fig.savefig(FIG_DIR / f"{label}.{ext}", metadata={"Date": None} if ext == "svg" else
                         {"CreationDate": None})
