@@ -6,8 +6,9 @@ records, from what actually ran (nothing is declared by hand):
 * ``function``, ``file``, ``line``: the ``nav`` function that computed the
   result, its source file relative to the repository and the line of its
   ``def``: ``builder`` itself when it is a ``nav`` function outside the
-  presentation layer; else the ``nav`` function called inside it that took the
-  most time; else ``builder`` when it is a presentation function of
+  presentation layer; else the computing ``nav`` function it called directly
+  that reached the most other ``nav`` functions (ties by name: no timings, so
+  the record is reproducible); else ``builder`` when it is a presentation function of
   ``nav.book`` that computed nothing (it only drew results computed before);
 * ``shown_by``: the presentation function (``nav.book``) when ``builder`` is
   one, as ``{function, file, line}``;
@@ -91,20 +92,18 @@ class _Recorder:
         self.reads: dict[int, tuple[Any, set[str]]] = {}
         self.data_dirs: set[Path] = set()
 
-    def calls_from(self, profile: cProfile.Profile) -> None:
-        """The nav functions of a profile; ``main`` the one with the most time
-        (the data records' own properties and methods left out)."""
-        best = -1.0
+    def calls_from(self, profile: cProfile.Profile, builder: Callable[..., Any]) -> None:
+        """The nav functions of a profile, and ``main`` (``_main``). Nothing here
+        depends on timings or on how an interpreter compiles comprehensions
+        (inlined from Python 3.12): the record is the same on every run."""
+        graph: dict[types.CodeType, set[types.CodeType]] = {}
         for entry in profile.getstats():
-            code = entry.code
-            if not isinstance(code, types.CodeType) or code.co_name == "<module>":
-                continue
-            if not _in_nav(code.co_filename):
-                continue
-            name = _code_name(code)
-            self.calls[name] = _where(code)
-            if entry.totaltime > best and not name.startswith(_DATA_PREFIXES):
-                best, self.main = entry.totaltime, name  # reading a record computes nothing
+            if isinstance(entry.code, types.CodeType):
+                graph[entry.code] = {s.code for s in entry.calls or () if isinstance(s.code, types.CodeType)}
+        for code in graph:
+            if _is_function(code) and _in_nav(code.co_filename):
+                self.calls[_code_name(code)] = _where(code)
+        self.main = _main(graph, getattr(inspect.unwrap(builder), "__code__", None))
 
     def read(self, obj: Any, name: str) -> None:
         if name.startswith("_"):
@@ -114,6 +113,52 @@ class _Recorder:
             self.reads.setdefault(id(obj), (obj, set()))[1].add(name)
         if name == "data_dir":
             self.data_dirs.add(Path(object.__getattribute__(obj, "data_dir")))
+
+
+def _is_function(code: types.CodeType) -> bool:
+    """A named function (not a module body, lambda or comprehension)."""
+    return not code.co_name.startswith("<")
+
+
+def _computes(code: types.CodeType) -> bool:
+    """A nav function outside the presentation layer and the data records."""
+    return (_is_function(code) and _in_nav(code.co_filename)
+            and not _code_name(code).startswith(_DATA_PREFIXES))
+
+
+def _callees(graph: dict, code: types.CodeType) -> set[types.CodeType]:
+    """The named functions ``code`` called, through its own comprehensions and lambdas."""
+    out, todo, seen = set(), [code], {code}
+    while todo:
+        for callee in graph.get(todo.pop(), ()):
+            if callee in seen:
+                continue
+            seen.add(callee)
+            (out.add if _is_function(callee) else todo.append)(callee)
+    return out
+
+
+def _main(graph: dict, builder: types.CodeType | None) -> str | None:
+    """The computation the builder called: of the computing nav functions it
+    called directly (else of those no other nav function called), the one that
+    reached the most computing nav functions; ties by name."""
+    if builder in graph:
+        candidates = {c for c in _callees(graph, builder) if _computes(c)}
+    else:
+        called = {c for code in graph if _computes(code) for c in _callees(graph, code)}
+        candidates = {c for c in graph if _computes(c) and c not in called}
+
+    def reach(code: types.CodeType) -> int:
+        seen, todo = {code}, [code]
+        while todo:
+            for c in _callees(graph, todo.pop()):
+                if c not in seen and _computes(c):
+                    seen.add(c)
+                    todo.append(c)
+        return len(seen)
+
+    ranked = sorted(candidates, key=lambda c: (-reach(c), _code_name(c)))
+    return _code_name(ranked[0]) if ranked else None
 
 
 def _data_classes() -> list[type]:
@@ -224,7 +269,7 @@ def _traced(recorder: _Recorder, builder: Callable[..., Any], args: Any, kw: Any
                 profile.disable()
         finally:
             _unwatch(patched)
-            recorder.calls_from(profile)
+            recorder.calls_from(profile, builder)
 
 
 def run(builder: Callable[..., Any], *args: Any, **kw: Any) -> tuple[Any, dict[str, Any]]:
@@ -267,7 +312,8 @@ def merge(provenance: dict[str, Any], inputs: Iterable[dict[str, Any]],
     if not inputs:
         return provenance
     out = dict(provenance)
-    own = provenance.get("functions", []) if "calls" in provenance else []
+    own = [f for f in provenance.get("functions", []) if not f["function"].startswith("nav.book.")] \
+        if "calls" in provenance else []  # a presentation function is shown_by, not a computation
     functions: list[dict[str, Any]] = []
     upstream = [f for p in inputs for f in p.get("functions", [])]
     for item in (own + upstream if own_first else upstream + own):
