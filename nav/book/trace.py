@@ -282,8 +282,10 @@ def run(builder: Callable[..., Any], *args: Any, **kw: Any) -> tuple[Any, dict[s
         provenance["shown_by"] = dict(zip(("function", "file", "line"), where))
         if recorder.main is not None:
             where = (recorder.main, *recorder.calls[recorder.main])
+            provenance[FROM_CALLS] = True
     elif where is None and recorder.main is not None:
         where = (recorder.main, *recorder.calls[recorder.main])
+        provenance[FROM_CALLS] = True
     if recorder.calls:
         provenance["calls"] = sorted(recorder.calls)
     if recorder.calls or recorder.reads:
@@ -297,23 +299,34 @@ def run(builder: Callable[..., Any], *args: Any, **kw: Any) -> tuple[Any, dict[s
     return result, provenance
 
 
+FROM_CALLS = "function_from_calls"
+"""Key of a provenance whose ``function`` was found among the builder's calls
+(``_main``), not the builder itself; ``merge`` removes it."""
+
+
 def merge(provenance: dict[str, Any], inputs: Iterable[dict[str, Any]],
           own_first: bool = False) -> dict[str, Any]:
     """``provenance`` of a builder joined with that of the results it was given.
 
-    The computing functions are those of the inputs, the one that made the
-    most ``nav`` calls first (the time grid given to a figure beside its curves
-    is an input too, not the computation the figure shows; ties in argument
-    order), then the builder's own when it computed something itself (with
-    ``own_first``, the builder's own first: a computation given results
-    computed before); the calls and data files are the union of all.
+    The computing functions are those of the inputs, the one with the longest
+    lineage (most ``functions``) first: the time grid given to a figure beside
+    its curves is an input too, not the computation the figure shows; ties in
+    argument order. The builder's own function is added when it is itself a
+    computation (a ``nav`` function outside ``nav.book``; with ``own_first``
+    first, as ``C.run`` gives it): what a builder given computed results called
+    inside (methods of those results, through comprehensions that Python 3.12
+    inlines and 3.11 does not) is not asked, so the line is the same on every
+    interpreter. The calls and data files are the union of all.
     """
-    inputs = sorted((p for p in inputs if p.get("function")), key=lambda p: -len(p.get("calls", [])))
+    provenance = dict(provenance)
+    from_calls = provenance.pop(FROM_CALLS, False)
+    inputs = [p for p in inputs if p.get("function")]
+    inputs = sorted(inputs, key=lambda p: -len(p.get("functions", [])))
     if not inputs:
         return provenance
     out = dict(provenance)
-    own = [f for f in provenance.get("functions", []) if not f["function"].startswith("nav.book.")] \
-        if "calls" in provenance else []  # a presentation function is shown_by, not a computation
+    own = [] if from_calls or "calls" not in provenance else \
+        [f for f in provenance.get("functions", []) if not f["function"].startswith("nav.book.")]
     functions: list[dict[str, Any]] = []
     upstream = [f for p in inputs for f in p.get("functions", [])]
     for item in (own + upstream if own_first else upstream + own):
