@@ -128,14 +128,18 @@ def test_figure_names_the_function_that_computed_its_inputs(published):
 
 def test_merge_keeps_a_builder_without_computed_inputs():
     own = {"function": "nav.book.x.f", "functions": [{"function": "nav.book.x.f"}]}
-    assert trace.merge(own, []) is own
-    assert trace.merge(own, [{"data_files": ["d"]}]) is own  # an input without a function is no origin
+    assert trace.merge(own, []) == own
+    assert trace.merge(own, [{"data_files": ["d"]}]) == own  # an input without a function is no origin
     up = {"function": "nav.a.g", "functions": [{"function": "nav.a.g"}], "calls": ["nav.a.g"], "data_files": ["d"]}
     got = trace.merge(own, [up])
     assert got["function"] == "nav.a.g" and got["data_files"] == ["d"] and got["calls"] == ["nav.a.g"]
     computed = {**own, "calls": ["nav.b.h"], "functions": [{"function": "nav.b.h"}]}
     assert [f["function"] for f in trace.merge(computed, [up], own_first=True)["functions"]] == ["nav.b.h", "nav.a.g"]
     assert [f["function"] for f in trace.merge(computed, [up])["functions"]] == ["nav.a.g", "nav.b.h"]
+    # what a builder called inside is not its computation when it was given one
+    found = {**computed, trace.FROM_CALLS: True}
+    assert [f["function"] for f in trace.merge(found, [up])["functions"]] == ["nav.a.g"]
+    assert trace.FROM_CALLS not in trace.merge(found, []) and trace.FROM_CALLS not in trace.merge(found, [up])
 
 
 def test_trace_stub_signature():
