@@ -35,7 +35,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
 
-from check_repro import build, finish, normalize_html, pdf_summary, short_diff, tree  # noqa: E402
+from check_repro import build, build_failed, finish, normalize_html, pdf_summary, short_diff, tree  # noqa: E402
 from scratch import HTML_REL, PDF_REL, clean_env, git_commit, git_epoch, scratch_repo  # noqa: E402
 
 NAME = "em-3455-00-005"  # same path length for every copy (as check_repro)
@@ -176,11 +176,7 @@ def main(argv: list[str] | None = None) -> int:
     for i, repo in enumerate(repos, 1):
         if i == 1 and args.reference:
             continue
-        rc, seconds, tail = build(repo, env, f"{interpreter(repo)}")
-        print(f"  build {i}: make exit {rc} in {seconds:.1f} s")
-        if rc != 0:
-            print(tail)
-            print(f"FAIL: build {i} failed (scratch copies kept in {work})")
+        if build_failed(i, build(repo, env, f"{interpreter(repo)}"), work):
             return 2
 
     print("==> comparing the two builds (build 1: default interpreter, build 2: the other)")

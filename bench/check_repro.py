@@ -190,6 +190,16 @@ def build(repo: Path, env: dict[str, str], label: str) -> tuple[int, float, str]
     return rc, seconds, "\n".join(line for _, line in lines[-60:])
 
 
+def build_failed(i: int, result: tuple[int, float, str], work: Path) -> bool:
+    """Print how build ``i`` went; on a failure also its log's tail and the FAIL line."""
+    rc, seconds, tail = result
+    print(f"  build {i}: make exit {rc} in {seconds:.1f} s")
+    if rc != 0:
+        print(tail)
+        print(f"FAIL: build {i} failed (scratch copies kept in {work})")
+    return rc != 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--workdir", type=Path, help="where the two scratch copies go (default: a new temp dir)")
@@ -214,12 +224,8 @@ def main(argv: list[str] | None = None) -> int:
             results = list(pool.map(lambda ir: build(ir[1], env, f"build {ir[0]}"), enumerate(repos, 1)))
     else:
         results = [build(r, env, f"build {i}") for i, r in enumerate(repos, 1)]
-    for i, (rc, seconds, tail) in enumerate(results, 1):
-        print(f"  build {i}: make exit {rc} in {seconds:.1f} s")
-        if rc != 0:
-            print(tail)
-            print(f"FAIL: build {i} failed (scratch copies kept in {work})")
-            return 2
+    if any(build_failed(i, r, work) for i, r in enumerate(results, 1)):
+        return 2
 
     print("==> comparing the two builds")
     html_problems = compare_html(repos[0] / HTML_REL, repos[1] / HTML_REL)

@@ -16,6 +16,7 @@ import json
 import math
 import os
 import sys
+from pathlib import Path
 
 from . import scenario_data, units
 from .data import DEFAULT_DATA_DIR, DataError, load
@@ -34,14 +35,19 @@ def _hours(text: str) -> float:
     return value
 
 
-def _files_read(assumptions, vrw) -> set[str]:
-    """The names of the data files the loaders read (their own constants, and
-    the covariance file that approach_nav.toml names)."""
-    from . import data
+_OPENED: list[str] = []
 
-    return {data.STAR_TRACKER_FILE, data.GYROS_FILE, data.ACCELEROMETER_FILE, data.APPROACH_NAV_FILE,
-            data.SCENARIO_FILE, assumptions.approach_nav.covariance_file, scenario_data.MARS_FILE,
-            scenario_data.APPROACH_FILE, scenario_data.AEROPASS_FILE, vrw.DATA_FILE}
+
+def _audit(event: str, args: tuple) -> None:
+    if event == "open" and isinstance(args[0], (str, os.PathLike)):
+        _OPENED.append(os.fspath(args[0]))
+
+
+def _files_read(data_dir: Path) -> set[str]:
+    """The names of the files of ``data_dir`` opened so far in this process:
+    those the loaders read (an audit hook, set by ``main``; no list to keep)."""
+    where = data_dir.resolve()
+    return {Path(p).name for p in _OPENED if Path(p).resolve().parent == where}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -56,13 +62,14 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     try:
+        sys.addaudithook(_audit)
         assumptions = load(args.data)
         physics = scenario_data.load(args.data)
         from . import vrw
 
-        reject_unknown_files(assumptions.data_dir, _files_read(assumptions, vrw))
+        vrw.load(assumptions.data_dir)  # read again by the report: a few lines
+        reject_unknown_files(assumptions.data_dir, _files_read(assumptions.data_dir))
         if args.command == "check":
-            vrw.load(assumptions.data_dir)
             return 0
     except DataError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -446,14 +446,15 @@ def _abandon(pool: cf.ProcessPoolExecutor, exc: BaseException) -> None:
     exit would wait for it (joining the pool) while this process holds the
     build lock: the next ``make`` waited for ever. Their kernels exit when
     their parent is gone (ipykernel's parent poller)."""
-    for proc in list(getattr(pool, "_processes", {}).values()):
+    workers = list((getattr(pool, "_processes", None) or {}).values())
+    for proc in workers:
         with contextlib.suppress(Exception):
             proc.kill()
     pool.shutdown(wait=False, cancel_futures=True)
     if not isinstance(exc, (KeyboardInterrupt, SystemExit)):
         raise exc
     code = 130 if isinstance(exc, KeyboardInterrupt) else exc.code if isinstance(exc.code, int) else 1
-    print(f"==> interrupted: {len(getattr(pool, '_processes', None) or {})} chapter workers stopped", flush=True)
+    print(f"==> interrupted: {len(workers)} chapter workers stopped", flush=True)
     sys.stderr.flush()
     os._exit(code)
 

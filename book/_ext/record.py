@@ -365,12 +365,15 @@ def _data_dir(app: Sphinx) -> Path:
     return Path(os.environ.get("NAV_DATA_DIR") or _root(app) / "data")
 
 
-def _nav_report(app: Sphinx) -> Any:
+def _nav_report(app: Sphinx, digests: dict[str, dict[str, str]]) -> Any:
     """``python -m nav report --json``, run again only when nav/, data/, the lock
-    or the interpreter changed (the result kept beside the output, by digest)."""
+    or the interpreter changed (the result kept beside the output, by the
+    record's ``digests`` of nav/ and data/)."""
     root, data = _root(app), _data_dir(app)
     h = hashlib.sha256(f"{sys.version}\0{data.resolve()}\0".encode())
-    for p in [*sorted((root / "nav").rglob("*.py")), *sorted(data.rglob("*")), root / "uv.lock"]:
+    h.update(json.dumps(digests, sort_keys=True).encode())
+    extra = [] if data.resolve() == (root / "data").resolve() else sorted(data.rglob("*"))  # NAV_DATA_DIR
+    for p in [*extra, root / "uv.lock"]:
         if p.is_file() and "__pycache__" not in p.parts:
             h.update(p.as_posix().encode() + b"\0" + hashlib.sha256(p.read_bytes()).digest())
     cache = Path(app.outdir).parent / ".nav-report.json"
@@ -411,17 +414,18 @@ def build_record(app: Sphinx) -> dict[str, Any]:
         figures[label] = {**fig, "provenance": prov or None, "curves": curves}
     root = _root(app)
     stamp = getattr(app, "provenance", {}).get("commit", "")
+    digests = {top: record_reader.file_digests(root, top) for top in ("data", "nav")}
     return {
         "schema": SCHEMA,
         "commit": stamp,
         "sources_digest": record_reader.sources_digest(root, stamp),
         "tree_key": record_reader.tree_key(root),
         "chapters": {d: _text(app.env.titles[d]) for d in sorted(found) if d in app.env.titles},
-        "digests": {top: record_reader.file_digests(root, top) for top in ("data", "nav")},
+        "digests": digests,
         "values": values,
         "tables": {k: {**v, "csv": f"{TABLE_DIR}/{k}.csv"} for k, v in tables.items()},
         "figures": figures,
-        "report": _nav_report(app),
+        "report": _nav_report(app, digests),
     }
 
 
@@ -432,7 +436,7 @@ def _on_build_finished(app: Sphinx, exception: Exception | None) -> None:
     record = build_record(app)
     (out / RECORD_NAME).write_text(json.dumps(record, sort_keys=True, indent=1, ensure_ascii=False)
                                    + "\n", encoding="utf-8")
-    record_site.publish(app, out)
+    record_site.publish(app, out, record["digests"])
 
 
 def setup(app: Sphinx) -> dict[str, Any]:

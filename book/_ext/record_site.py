@@ -60,10 +60,11 @@ files on every build), with the site's highlighting style and line anchors."""
 CODE_MANIFEST = ".digests.json"
 
 
-def write_code_pages(app: Sphinx, out: Path) -> set[str]:
+def write_code_pages(app: Sphinx, out: Path, digests: dict[str, dict[str, str]]) -> set[str]:
     """Highlighted copies of nav/*.py and data/* in ``out/_code`` (the provenance
     links' targets, offline); a page is written again only when its file
-    changed (the manifest keeps the digest of each). Returns the pages."""
+    changed (``digests``, the record's, against the manifest of the last
+    build). Returns the pages."""
     import json
 
     from pygments import highlight
@@ -76,7 +77,7 @@ def write_code_pages(app: Sphinx, out: Path) -> set[str]:
         old = json.loads(manifest.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         old = {}
-    files = {rel: d for top in ("nav", "data") for rel, d in record_reader.file_digests(root, top).items()}
+    files = {rel: d for top in ("nav", "data") for rel, d in digests[top].items()}
     formatter = HtmlFormatter(linenos="inline", lineanchors="L", anchorlinenos=True, cssclass="highlight")
     for rel, digest in files.items():
         page = code_dir / f"{rel}.html"
@@ -184,7 +185,7 @@ def _on_html_page_context(app: Sphinx, pagename: str, templatename: str,
         group["buttons"] = buttons
 
 
-def publish(app: Sphinx, out: Path) -> None:
+def publish(app: Sphinx, out: Path, digests: dict[str, dict[str, str]]) -> None:
     """After the HTML build: ship the PDF if it is ours, drop a stale changes page."""
     pdf = getattr(app, "record_pdf", None)
     for old in out.glob("*.pdf"):
@@ -193,7 +194,7 @@ def publish(app: Sphinx, out: Path) -> None:
         shutil.copyfile(pdf, out / pdf.name)
     if CHANGES_DOC not in app.env.found_docs:
         (out / f"{CHANGES_DOC}.html").unlink(missing_ok=True)
-    written = write_code_pages(app, out)
+    written = write_code_pages(app, out, digests)
     for page in (out / CODE_DIR).rglob("*.html"):  # sources since removed from nav/ or data/
         if page.relative_to(out).as_posix() not in written:
             page.unlink()

@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import cProfile
 import dataclasses
+import functools
 import inspect
 import os
 import re
@@ -76,6 +77,7 @@ def _where(code: Any) -> tuple[str, int]:
     return Path(code.co_filename).resolve().relative_to(ROOT).as_posix(), code.co_firstlineno
 
 
+@functools.lru_cache(maxsize=None)
 def _code_name(code: types.CodeType) -> str:
     """``nav.module.Qual.name`` of a code object of the repository."""
     module = Path(code.co_filename).resolve().relative_to(ROOT).with_suffix("").as_posix()
@@ -278,12 +280,10 @@ def run(builder: Callable[..., Any], *args: Any, **kw: Any) -> tuple[Any, dict[s
     result = _traced(recorder, builder, args, kw)
     where = _builder_where(builder)
     provenance: dict[str, Any] = {}
-    if where is not None and Path(where[1]).parts[:2] == ("nav", "book"):
+    presentation = where is not None and Path(where[1]).parts[:2] == ("nav", "book")
+    if presentation:
         provenance["shown_by"] = dict(zip(("function", "file", "line"), where))
-        if recorder.main is not None:
-            where = (recorder.main, *recorder.calls[recorder.main])
-            provenance[FROM_CALLS] = True
-    elif where is None and recorder.main is not None:
+    if (where is None or presentation) and recorder.main is not None:
         where = (recorder.main, *recorder.calls[recorder.main])
         provenance[FROM_CALLS] = True
     if recorder.calls:
@@ -318,13 +318,11 @@ def merge(provenance: dict[str, Any], inputs: Iterable[dict[str, Any]],
     inlines and 3.11 does not) is not asked, so the line is the same on every
     interpreter. The calls and data files are the union of all.
     """
-    provenance = dict(provenance)
-    from_calls = provenance.pop(FROM_CALLS, False)
-    inputs = [p for p in inputs if p.get("function")]
-    inputs = sorted(inputs, key=lambda p: -len(p.get("functions", [])))
-    if not inputs:
-        return provenance
     out = dict(provenance)
+    from_calls = out.pop(FROM_CALLS, False)
+    inputs = sorted((p for p in inputs if p.get("function")), key=lambda p: -len(p.get("functions", [])))
+    if not inputs:
+        return out
     own = [] if from_calls or "calls" not in provenance else \
         [f for f in provenance.get("functions", []) if not f["function"].startswith("nav.book.")]
     functions: list[dict[str, Any]] = []
