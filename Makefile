@@ -60,7 +60,7 @@ HTML_DIR   := _build/html
 PDF_NAME   := em-3455-00-005.pdf
 PDF_FILE   := _build/pdf/$(PDF_NAME)
 
-BOOK_SRC := $(shell find book -type f \( -name '*.md' -o -name '*.bib' -o -name '*.py' -o -name '*.css' \) -not -path '*/__pycache__/*' -not -path '*/_build/*')
+BOOK_SRC := $(shell find book -type f \( -name '*.md' -o -name '*.bib' -o -name '*.py' -o -name '*.css' -o -name '*.cls' -o -name '*.conf' \) -not -path '*/__pycache__/*' -not -path '*/_build/*')
 NAV_SRC  := $(shell find nav -type f -name '*.py' -not -path '*/__pycache__/*')
 DATA     := $(shell find data -type f)
 CONF     := _config.yml _toc.yml

@@ -61,6 +61,9 @@ sphinx:
     jblatex_captions_to_parts: false
     jblatex_show_tocs: false
     latex_toplevel_sectioning: chapter
+    # the document class: jupyterBook.cls without TikZ/pgfplots (book/_latex/emmemo.cls)
+    latex_theme_path: ["_latex"]
+    latex_additional_files: ["_latex/emmemo.cls"]
     numfig: true
     math_numfig: true
     numfig_secnum_depth: 1

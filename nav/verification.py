@@ -256,17 +256,24 @@ class Summary:
         return (1 - self.mc_confidence) * self.mc_points
 
 
-def summary(A: Assumptions) -> Summary:
-    """``Summary`` of every check of this module on the loaded assumptions."""
-    att, trn = attitude_vs_van_loan(A), translation_vs_van_loan(A)
-    mc, sf = monte_carlo_checks(A), sampled_filter_comparison(A)
+def summary(
+    ss: dict[str, SteadyStateCheck], att: dict[str, Comparison], trn: dict[str, Comparison],
+    mc: dict[str, MonteCarloCheck], sf: dict[str, SampledFilter], monte_carlo_paths: int,
+) -> Summary:
+    """``Summary`` of the checks of this module, from their results:
+    ``steady_state_vs_riccati``, ``attitude_vs_van_loan``,
+    ``translation_vs_van_loan``, ``monte_carlo_checks`` and
+    ``sampled_filter_comparison`` of one set of assumptions, whose
+    ``scenario.monte_carlo_paths`` is given last (the chapter computes each
+    check once and shows it; the summary takes them rather than computing
+    them all again)."""
     rel = lambda a, b: a / b - 1.0  # noqa: E731
     return Summary(
-        max(c.worst for c in steady_state_vs_riccati(A).values()),
+        max(c.worst for c in ss.values()),
         max(c.worst for c in att.values()), max(c.worst for c in trn.values()), float(np.finfo(float).eps),
         sum(c.t.size for c in mc.values()), sum(int(c.inside.sum()) for c in mc.values()),
         next(iter(mc.values())).confidence, max(c.worst for c in mc.values()),
-        1.0 / np.sqrt(2 * A.scenario.monte_carlo_paths),
+        1.0 / np.sqrt(2 * monte_carlo_paths),
         max(rel(v.pre[0], v.continuous[0]) for v in sf.values()),
         min(rel(v.post[0], v.continuous[0]) for v in sf.values()),
         max(abs(rel(x, c)) for v in sf.values() for p in (v.pre, v.post) for x, c in zip(p, v.continuous)),

@@ -13,7 +13,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.stats
 from numpy.typing import ArrayLike, NDArray
 
 FloatArray = NDArray[np.float64]
@@ -139,6 +138,8 @@ def chi2_band(
     sample_variance: ArrayLike, n: int, confidence: float = 0.999
 ) -> tuple[FloatArray, FloatArray]:
     """Confidence interval of a variance from a known-zero-mean sample variance."""
+    import scipy.stats  # here, not at the top: 0.5-0.9 s to import, and most importers never call this
+
     s2 = np.asarray(sample_variance, dtype=float)
     alpha = 1.0 - confidence
     hi = scipy.stats.chi2.ppf(1.0 - alpha / 2.0, n)

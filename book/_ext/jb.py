@@ -10,7 +10,8 @@ the ``jupyter-book`` command line unchanged.
 
 The extension ``cache_only`` (beside this file) is added to every build:
 Sphinx never executes a chapter (``preexec.py`` has done it before), and a
-chapter missing from the cache is an error.
+chapter missing from the cache is an error. So is ``numref_cache``: a
+``{numref}`` does not unpickle its target page again for every reference.
 
 Usage: python book/_ext/jb.py build book --config ... [jupyter-book options]
 """
@@ -32,7 +33,7 @@ _get_final_config = jupyter_book.sphinx.get_final_config
 
 def _config_with_cache_only(*args, **kwargs):
     config, meta = _get_final_config(*args, **kwargs)
-    config["extensions"] = [*config.get("extensions", []), "cache_only"]
+    config["extensions"] = [*config.get("extensions", []), "cache_only", "numref_cache"]
     return config, meta
 
 

@@ -176,13 +176,12 @@ class Chapter:
             self.text(f"{prefix}_{g.key}", fmt.short_name(g.name))
 
     def figure(self, key: str, builder: Callable[..., Any], *args: Any, **kw: Any) -> None:
-        """Build a Figure with ``builder(*args, **kw)`` and glue it as ``key``."""
-        from IPython.core.formatters import format_display_data
-
+        """Build a Figure with ``builder(*args, **kw)`` in the book's style and
+        glue it as ``key`` (SVG and PDF: ``nav.book.style.render``)."""
+        style.apply()
         fig, prov = trace.run(builder, *args, **kw)
         prov = trace.merge(prov, self._inputs(args, kw))
-        data, _ = format_display_data(fig)
-        _publish(data, key, {"key": key, "kind": "figure", "provenance": prov}, glued=True)
+        _publish(style.render(fig), key, {"key": key, "kind": "figure", "provenance": prov}, glued=True)
 
     def table(self, key: str, builder: Callable[..., Any], *args: Any, **kw: Any) -> None:
         """Build a table with ``builder(*args, **kw)`` and display it here."""
