@@ -262,7 +262,8 @@ def _builder_where(builder: Callable[..., Any]) -> tuple[str, str, int] | None:
 def _traced(recorder: _Recorder, builder: Callable[..., Any], args: Any, kw: Any) -> Any:
     with _LOCK:
         patched = _watch(recorder)
-        profile = cProfile.Profile(builtins=False)  # the graph has Python functions only: C calls were 55-65 % of the events
+        # the graph has Python functions only; C calls were 55-65 % of the events
+        profile = cProfile.Profile(builtins=False)
         try:
             profile.enable()
             try:
