@@ -40,7 +40,7 @@ def pdf_path() -> Path:
 # the files spread over workers (`make test`: pytest-xdist, a file per worker)
 # a long build started last would finish alone. Longest first; the order of
 # the other files is kept.
-FIRST = ("test_diff.py", "test_pipeline_pdf.py", "test_pipeline.py", "test_what_if.py", "test_bad_input_build.py")
+FIRST = ("test_what_if.py", "test_pipeline_pdf.py", "test_pipeline.py", "test_bad_input_build.py")
 
 
 def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config,

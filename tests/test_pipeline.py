@@ -134,6 +134,7 @@ def project(tmp_path_factory: pytest.TempPathFactory) -> Path:
     (dst / "book" / "_ext").mkdir(parents=True)
     for f in (ROOT / "book" / "_ext").glob("*.py"):
         shutil.copy2(f, dst / "book" / "_ext" / f.name)
+    shutil.copytree(ROOT / "book" / "_latex", dst / "book" / "_latex", copy_function=shutil.copy2)
     shutil.copy2(ROOT / "book" / "references.bib", dst / "book" / "references.bib")
     (dst / "book" / "index.md").write_text(INDEX)
     (dst / "book" / "uses_nav.md").write_text(USES_NAV)

@@ -1,11 +1,26 @@
-"""An analyst's what-if, end to end: edit data/, run `make html`, find the new
-numbers in the built book.
+"""An analyst's what-if, end to end: edit data/, build, find the new numbers in
+the book, and `make diff` lists exactly what the edit changed.
 
-A scratch copy of the repository gets an edited data/ (a different LN-100S
-angle random walk and a third [[gyro]] table); `make html` there must publish
-a site whose results chapters (ch1, ch3) show the numbers that
-`python -m nav report --json --data <edited>` computes, and whose tables list
-the third gyro. The terminal report must show them too.
+A scratch git repository holds two commits: the current sources, then the
+same with an edited data/gyros.toml, as an analyst would edit it (a different
+LN-100S angle random walk and a third [[gyro]] table). `make diff BASE=HEAD~1`
+there builds the edited book (the base's record is this checkout's build:
+the record cache is seeded with `_build/html/record.json`, so there is one
+build, shared by every test here). Then
+
+* what-if: the results chapters (ch1, ch3) show the numbers that
+  ``python -m nav report --json --data <edited>`` computes (the edited LN-100S
+  also by hand, eqs. 1.1-1.5), the tables list the third gyro, and so does the
+  terminal report;
+* diff: the assumptions table lists exactly the edited fields, old -> new (the
+  one changed value and the fields of the added gyro); ``nav report``:
+  exactly the results that differ between two independent
+  ``python -m nav report --json`` runs on the two data folders; glued values:
+  the LN-100S attitude values change, the third gyro's are added, and the
+  MIMU attitude values and every position/velocity value do not change (the
+  memo's models: attitude depends on its gyro only, translation on no gyro).
+
+Marked slow; the build prints its time.
 """
 
 from __future__ import annotations
@@ -14,8 +29,10 @@ import html
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -23,11 +40,15 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
+sys.path.insert(0, str(ROOT / "book" / "_ext"))
+sys.path.insert(0, str(ROOT / "tools"))
 
+import compare  # noqa: E402
+import record_reader  # noqa: E402
 from nav.book.fmt import number  # noqa: E402  (the book's one number formatter)
-from scratch import scratch_repo  # noqa: E402  (bench/scratch.py, shared with the benchmarks)
+from scratch import clean_env, scratch_repo  # noqa: E402  (bench/scratch.py, shared with the benchmarks)
 
-NEW_ARW = 0.05  # deg/sqrt(h), LN-100S (the memo: 0.0007)
+GYRO, OLD_ARW, NEW_ARW = "ln100s", 0.0007, 0.05  # deg/sqrt(h): the memo's LN-100S, the edit
 THIRD = {
     "key": "fog3",
     "name": "Hypothetical FOG-3 (what-if)",
@@ -51,27 +72,84 @@ def _toml_value(v):
     return f'"{v}"' if isinstance(v, str) else repr(v)
 
 
-@pytest.fixture(scope="module")
-def scratch(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A copy of the repository with edited data/."""
-    dst = scratch_repo(tmp_path_factory.mktemp("whatif") / "repo", ROOT)
-    subprocess.run(["git", "init", "-q"], cwd=dst, check=True)
+def _git(repo: Path, *args: str) -> str:
+    env = {**os.environ, "GIT_AUTHOR_NAME": "t", "GIT_AUTHOR_EMAIL": "t@t", "GIT_COMMITTER_NAME": "t",
+           "GIT_COMMITTER_EMAIL": "t@t"}
+    return subprocess.run(["git", *args], cwd=repo, env=env, capture_output=True, text=True,
+                          check=True).stdout
 
-    gyros = dst / "data" / "gyros.toml"
-    text = gyros.read_text()
-    # the LN-100S table is the one with key = "ln100s"; change its ARW
-    head, sep, tail = text.partition('key = "ln100s"')
-    assert sep, "no ln100s gyro in data/gyros.toml"
-    tail, n = re.subn(r"arw_deg_per_sqrt_h\s*=\s*[0-9.eE+-]+", f"arw_deg_per_sqrt_h = {NEW_ARW}", tail, count=1)
-    assert n == 1
-    text = head + sep + tail
-    text += "\n[[gyro]]\n" + "".join(f"{k} = {_toml_value(v)}\n" for k, v in THIRD.items())
-    gyros.write_text(text)
-    return dst
+
+def _edit_gyros(path: Path) -> None:
+    """The analyst's edit: the LN-100S ARW (the table with key = "ln100s"), a third gyro."""
+    text = path.read_text(encoding="utf-8")
+    head, sep, tail = text.partition(f'key = "{GYRO}"')
+    assert sep, f"no {GYRO} gyro in data/gyros.toml"
+    m = re.search(r"arw_deg_per_sqrt_h\s*=\s*([0-9.eE+-]+)", tail)
+    assert m and float(m.group(1)) == OLD_ARW, f"the {GYRO} ARW in {path} is not the memo's {OLD_ARW}"
+    tail = tail[:m.start(1)] + repr(NEW_ARW) + tail[m.end(1):]
+    third = "\n[[gyro]]\n" + "".join(f"{k} = {_toml_value(v)}\n" for k, v in THIRD.items())
+    path.write_text(head + sep + tail + third, encoding="utf-8")
+
+
+def _report(repo: Path, rev: str, tmp: Path) -> dict:
+    data = tmp / f"data-{rev.replace('~', '_')}"
+    data.mkdir()
+    for name in _git(repo, "ls-tree", "--name-only", f"{rev}:data").split():
+        (data / name).write_text(_git(repo, "show", f"{rev}:data/{name}"), encoding="utf-8")
+    out = subprocess.run([sys.executable, "-m", "nav", "report", "--json", "--data", str(data)],
+                         cwd=ROOT, capture_output=True, text=True, check=True)
+    return compare.flatten(json.loads(out.stdout))
 
 
 def _env() -> dict[str, str]:
     return {k: v for k, v in os.environ.items() if k not in ("MAKEFLAGS", "MAKELEVEL", "MFLAGS")}
+
+
+@pytest.fixture(scope="module")
+def diffed(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    t0 = time.perf_counter()
+    tmp = tmp_path_factory.mktemp("whatif")
+    repo = scratch_repo(tmp / "repo", ROOT)
+    (repo / ".gitignore").write_text("/.venv\n/.tools\n/_build/\n__pycache__/\n/book/_changes*\n")
+    _git(repo, "init", "-q")
+    _git(repo, "add", "-A")
+    _git(repo, "commit", "-qm", "base: the current sources")
+    _edit_gyros(repo / "data" / "gyros.toml")
+    _git(repo, "commit", "-qam", f"what-if: {GYRO} ARW {NEW_ARW}, a third gyro")
+    cache = tmp / "records"
+    cache.mkdir()
+    main_record = ROOT / "_build" / "html" / "record.json"
+    seeded = False
+    if main_record.is_file():  # share this checkout's build as the base's record
+        rec = json.loads(main_record.read_text(encoding="utf-8"))
+        if rec.get("tree_key") == record_reader.tree_key_of(_ls_tree(repo, "HEAD~1")):
+            shutil.copy(main_record, cache / f"{rec['tree_key']}.json")
+            seeded = True
+    env = clean_env(BOOK_RECORD_CACHE=str(cache))
+    env.pop("NAV_DATA_DIR", None)
+    out = subprocess.run(["make", "diff", "BASE=HEAD~1"], cwd=repo, env=env, capture_output=True, text=True)
+    seconds = time.perf_counter() - t0
+    print(f"\n[test_what_if] make diff in a scratch repository: {seconds:.0f} s "
+          f"({'1 build: base record shared' if seeded else '2 builds'})")
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    page = (repo / "_build" / "html" / "_changes.html")
+    base_key = record_reader.tree_key_of(_ls_tree(repo, "HEAD~1"))
+    return {"repo": repo, "tmp": tmp, "stdout": out.stdout,
+            "page": page.read_text(encoding="utf-8") if page.is_file() else "",
+            "new": json.loads((repo / "_build" / "html" / "record.json").read_text(encoding="utf-8")),
+            "base": json.loads((cache / f"{base_key}.json").read_text(encoding="utf-8"))}
+
+
+@pytest.fixture(scope="module")
+def scratch(diffed: dict) -> Path:
+    """The scratch repository, its working tree at the edit."""
+    return diffed["repo"]
+
+
+@pytest.fixture(scope="module")
+def built(scratch: Path) -> Path:
+    """The edited book's site (built by `make diff`)."""
+    return scratch / "_build" / "html"
 
 
 @pytest.fixture(scope="module")
@@ -81,13 +159,6 @@ def report(scratch: Path) -> dict:
         cwd=ROOT, capture_output=True, text=True, check=True, env=_env(),
     )
     return json.loads(out.stdout)
-
-
-@pytest.fixture(scope="module")
-def built(scratch: Path) -> Path:
-    result = subprocess.run(["make", "html"], cwd=scratch, capture_output=True, text=True, timeout=900, env=_env())
-    assert result.returncode == 0, (result.stdout + result.stderr)[-4000:]
-    return scratch / "_build" / "html"
 
 
 def _text(page: Path) -> str:
@@ -159,3 +230,63 @@ def test_terminal_report_shows_them(scratch: Path, report: dict) -> None:
     for key in ("ln100s", THIRD["key"]):
         assert f"{report['attitude'][key]['sigma_deg']:.4f}" in out
     assert f"{report['parameters']['gyros']['ln100s']['q1_rad2_per_s']:.4e}" in out
+
+
+# --- make diff ---------------------------------------------------------------
+def _ls_tree(repo: Path, rev: str) -> list[tuple[str, str]]:
+    rows = []
+    for line in _git(repo, "ls-tree", "-r", rev).splitlines():
+        meta, path = line.split("\t", 1)
+        rows.append((path, meta.split()[2]))
+    return rows
+
+
+def _changed(diffed: dict) -> compare.Diff:
+    return compare.compare(diffed["base"], diffed["new"], 1e-9)
+
+
+def test_page_and_summary_list_exactly_the_edited_assumptions(diffed: dict) -> None:
+    out = diffed["stdout"]
+    lines = re.findall(r"^  data/ (.*)$", out, re.M)
+    added = {f"data/gyros.toml: gyro[{THIRD['key']}].{k}: — -> {v:g}" if isinstance(v, float)
+             else f"data/gyros.toml: gyro[{THIRD['key']}].{k}: — -> {v}" for k, v in THIRD.items()}
+    want = {f"data/gyros.toml: gyro[{GYRO}].arw_deg_per_sqrt_h: {OLD_ARW:g} -> {NEW_ARW:g}"} | added
+    assert set(lines) == want and len(lines) == len(want), out
+    assert "Changes since HEAD~1" in diffed["page"], "no page _changes.html"
+    assert f"gyro[{GYRO}].arw" in diffed["page"].replace("\\", "")
+
+
+def test_exactly_the_dependent_values_change(diffed: dict, tmp_path: Path) -> None:
+    d = _changed(diffed)
+    keys = {c.key.split("::")[1] for c in d.changed}
+    assert f"att_deg_{GYRO}" in keys, sorted(keys)  # printed values only (att_rad_* is not printed)
+    other = [k for k in keys if k.endswith("_mimu") or re.match(r"(vel|pos)_", k)]
+    assert not other, f"values that depend on neither the {GYRO} ARW nor the third gyro changed: {other}"
+    added = {k.split("::")[1] for k in d.added}
+    assert f"att_deg_{THIRD['key']}" in added, sorted(added)
+    assert not d.removed
+    a, b = _report(diffed["repo"], "HEAD~1", tmp_path), _report(diffed["repo"], "HEAD", tmp_path)
+    want = {k for k in a.keys() | b.keys() if a.get(k) != b.get(k)} - {"data_dir"}  # the folder
+    assert {c.key.removeprefix("report::") for c in d.report} == want
+    for c in d.changed:  # the page lists every changed value
+        assert c.key.split("::")[1] in diffed["page"].replace("\\_", "_"), c.key
+
+
+def test_shallow_clone_says_so(tmp_path: Path) -> None:
+    """A clone without the base revision: one line, non-zero exit (nothing built)."""
+    src = tmp_path / "src"
+    shutil.copytree(ROOT / "tools", src / "tools", ignore=shutil.ignore_patterns("__pycache__"))
+    (src / "book" / "_ext").mkdir(parents=True)
+    shutil.copy(ROOT / "book" / "_ext" / "record_reader.py", src / "book" / "_ext")
+    _git(src, "init", "-q")
+    _git(src, "add", "-A")
+    _git(src, "commit", "-qm", "one")
+    (src / "f").write_text("2")
+    _git(src, "add", "f")
+    _git(src, "commit", "-qm", "two")
+    clone = tmp_path / "clone"
+    subprocess.run(["git", "clone", "-q", "--depth", "1", f"file://{src}", str(clone)], check=True)
+    out = subprocess.run([sys.executable, "tools/diff.py"], cwd=clone, capture_output=True, text=True)
+    assert out.returncode == 2, (out.returncode, out.stdout, out.stderr)
+    assert out.stderr.count("\n") == 1 and "shallow clone" in out.stderr, out.stderr
+    assert not out.stdout
