@@ -214,6 +214,19 @@ def test_compare_finds_changes_beyond_rtol() -> None:
     assert d.unchanged == 1 and d.added == ["ch::d"] and d.removed == ["ch::c"]
 
 
+def test_compare_aligns_table_rows_by_name() -> None:
+    """A row inserted in the middle is one added row; the rows below it are unchanged."""
+    def rec(rows):
+        return {"tables": {"t": {"header": [["quantity", "value"]], "rows": rows, "chapter": "ch"}}}
+    old = [["att a", "1"], ["att a", "2"], ["pos x", "3"], ["vel x", "4"]]
+    new = [["att a", "1"], ["att a", "5"], ["att c", "9"], ["pos x", "3"], ["vel x", "4"]]
+    d = compare.compare(rec(old), rec(new), 1e-9)
+    assert [(c.key, c.old, c.new) for c in d.cells["t"]] == [
+        ("t[2,1] att a", "2", "5"), ("t[3,0] att c", None, "att c"), ("t[3,1] att c", None, "9")]
+    d = compare.compare(rec(new), rec(old), 1e-9)  # and removed the other way round
+    assert [(c.old, c.new) for c in d.cells["t"]] == [("5", "2"), ("att c", None), ("9", None)]
+
+
 def test_flatten_names_list_items_by_key() -> None:
     assert compare.flatten({"gyro": [{"key": "m", "arw": 1}, {"key": "l", "arw": 2}], "h": 30}) == \
         {"gyro[m].arw": 1, "gyro[m].key": "m", "gyro[l].arw": 2, "gyro[l].key": "l", "h": 30}

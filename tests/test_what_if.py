@@ -16,9 +16,11 @@ build, shared by every test here). Then
   one changed value and the fields of the added gyro); ``nav report``:
   exactly the results that differ between two independent
   ``python -m nav report --json`` runs on the two data folders; glued values:
-  the LN-100S attitude values change, the third gyro's are added, and the
-  MIMU attitude values and every position/velocity value do not change (the
-  memo's models: attitude depends on its gyro only, translation on no gyro).
+  the LN-100S attitude values change, the MIMU attitude values and every
+  position/velocity value do not (the memo's models: attitude depends on its
+  gyro only, translation on no gyro); in the 30-h table of chapter 1 the
+  LN-100S rows change, the third gyro's rows are added and no other row
+  changes (rows are aligned by name, ``tools/compare.py``).
 
 Marked slow; the build prints its time.
 """
@@ -262,12 +264,15 @@ def test_exactly_the_dependent_values_change(diffed: dict, tmp_path: Path) -> No
     assert f"att_deg_{GYRO}" in keys, sorted(keys)  # printed values only (att_rad_* is not printed)
     other = [k for k in keys if k.endswith("_mimu") or re.match(r"(vel|pos)_", k)]
     assert not other, f"values that depend on neither the {GYRO} ARW nor the third gyro changed: {other}"
-    added = {k.split("::")[1] for k in d.added}
-    assert f"att_deg_{THIRD['key']}" in added, sorted(added)
-    assert not d.removed
+    assert not d.added and not d.removed  # the prose glues the memo's two gyros by name
     a, b = _report(diffed["repo"], "HEAD~1", tmp_path), _report(diffed["repo"], "HEAD", tmp_path)
     want = {k for k in a.keys() | b.keys() if a.get(k) != b.get(k)} - {"data_dir"}  # the folder
     assert {c.key.removeprefix("report::") for c in d.report} == want
+    # the 30-h table of chapter 1: the LN-100S attitude rows change, the third
+    # gyro's rows are added (nothing before), the position and velocity rows stay
+    cells = {(c.key.split("] ", 1)[1], c.old is None) for c in d.cells["tab-1-horizon"]}
+    assert cells == {("Attitude, per axis, Litton LN-100S", False),
+                     ("Attitude, per axis, " + THIRD["name"].split(" (")[0], True)}, cells
     for c in d.changed:  # the page lists every changed value
         assert c.key.split("::")[1] in diffed["page"].replace("\\_", "_"), c.key
 

@@ -10,6 +10,7 @@ the working tree). A number changed when its relative change exceeds
 from __future__ import annotations
 
 import csv
+import difflib
 import io
 import math
 import tomllib
@@ -93,15 +94,34 @@ def _values(old: dict, new: dict, rtol: float, diff: Diff) -> None:
             diff.unchanged += 1
 
 
+def _row_pairs(rows_o: list[list], rows_n: list[list]) -> list[tuple[int, list, list]]:
+    """(row index, old row, new row) of one table in two records.
+
+    The rows are aligned by their first cell (the row's name: "Attitude, per
+    axis, Litton LN-100S") with difflib's sequence matcher, so that rows added
+    or removed (a third gyro) are those rows ([] on the other side) and do not
+    shift every row below them; rows in matched or replaced runs pair by
+    position. The index is the row's in the new table (the old one's for a
+    removed row).
+    """
+    names_o = [r[0] if r else None for r in rows_o]
+    names_n = [r[0] if r else None for r in rows_n]
+    pairs: list[tuple[int, list, list]] = []
+    for tag, i1, i2, j1, j2 in difflib.SequenceMatcher(None, names_o, names_n, autojunk=False).get_opcodes():
+        for k in range(max(i2 - i1, j2 - j1)):
+            ro = rows_o[i1 + k] if i1 + k < i2 else []
+            rn = rows_n[j1 + k] if j1 + k < j2 else []
+            pairs.append((j1 + k if rn else i1 + k, ro, rn))
+    return pairs
+
+
 def _cells(old: dict, new: dict, rtol: float, diff: Diff) -> None:
     ot, nt = old.get("tables", {}), new.get("tables", {})
     for label in sorted(ot.keys() & nt.keys()):
         changes = []
         rows_o = ot[label].get("header", []) + ot[label].get("rows", [])
         rows_n = nt[label].get("header", []) + nt[label].get("rows", [])
-        for r in range(max(len(rows_o), len(rows_n))):
-            ro = rows_o[r] if r < len(rows_o) else []
-            rn = rows_n[r] if r < len(rows_n) else []
+        for r, ro, rn in _row_pairs(rows_o, rows_n):
             for c in range(max(len(ro), len(rn))):
                 a = ro[c] if c < len(ro) else None
                 b = rn[c] if c < len(rn) else None
