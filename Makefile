@@ -214,8 +214,10 @@ test: $(ENV_STAMP) | system-deps ## run all tests (builds the real book first)
 
 # The test files run side by side (pytest-xdist), a file per worker so that its
 # module fixtures (a scratch build) are made once; TEST_JOBS=1 runs them in turn.
+# In the order of tests/conftest.py (the builds first): xdist would otherwise
+# hand out the files with the most tests first.
 TEST_JOBS ?= auto
-PYTEST_PARALLEL = $(if $(filter 1,$(TEST_JOBS)),,-n $(TEST_JOBS) --dist loadfile)
+PYTEST_PARALLEL = $(if $(filter 1,$(TEST_JOBS)),,-n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder)
 export PYTEST_PARALLEL
 
 bench: $(ENV_STAMP) | system-deps ## benchmark the build and the nav kernels

@@ -89,6 +89,10 @@ sphinx:
       extra_footer: ""
     latex_show_urls: footnote
     latex_show_pagerefs: false
+    # no index: the book has no index entries (an empty index cost a xindy run per PDF)
+    latex_elements:
+      makeindex: ""
+      printindex: ""
     suppress_warnings: []
     memo_number: "EM-3455-00-005"
     memo_date: "November 14, 2000"

@@ -189,7 +189,7 @@ def test_suite() -> dict[str, Any]:
     subprocess.run(["make", "-s", "all"], cwd=ROOT, env=clean_env(), capture_output=True, timeout=3600)
     before = load()
     t0 = time.perf_counter()
-    parallel = os.environ.get("PYTEST_PARALLEL", "-n auto --dist loadfile").split()  # as `make test`
+    parallel = os.environ.get("PYTEST_PARALLEL", "-n auto --dist loadfile --no-loadscope-reorder").split()  # as `make test`
     proc = subprocess.run([str(py), "-m", "pytest", "-q", "-p", "no:cacheprovider", *parallel], cwd=ROOT,
                           env=clean_env(), capture_output=True, text=True, timeout=3600)
     seconds = time.perf_counter() - t0

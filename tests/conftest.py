@@ -36,11 +36,13 @@ def pdf_path() -> Path:
     return PDF_PATH
 
 
-# The test files that build a book (a scratch copy, minutes) run first: with
-# the files spread over workers (`make test`: pytest-xdist, a file per worker)
-# a long build started last would finish alone. Longest first; the order of
-# the other files is kept.
-FIRST = ("test_what_if.py", "test_pipeline_pdf.py", "test_pipeline.py", "test_bad_input_build.py")
+# The test files that build a book (a scratch copy, minutes) or drive a browser
+# run first: with the files spread over workers (`make test`: pytest-xdist, a
+# file per worker, --no-loadscope-reorder so that this order holds) a long
+# file started last would finish alone. Longest first; the order of the other
+# files is kept.
+FIRST = ("test_pipeline_pdf.py", "test_pipeline.py", "test_what_if.py", "test_browser.py",
+         "test_bad_input_build.py", "test_record_browser.py")
 
 
 def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config,
