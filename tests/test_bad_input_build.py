@@ -12,7 +12,8 @@ PDF older than every input, so that ``make`` wants to rebuild. Then
 * ``make`` exits non-zero, and its stderr has exactly one line of its own
   (besides make's ``make: ***`` trailer) that names the file and the field;
 * the fake ``_build/html`` and PDF are byte-identical afterwards;
-* ``python -m nav report --data BAD`` exits 2 with the same one-line error.
+* ``python -m nav report --data BAD`` exits 2 with the same one-line error
+  (the command line's ``main``, for all cases in one interpreter).
 
 The Makefile validates ``data/`` (``python -m nav report``) before it starts
 Sphinx, so each case takes a second or two; the cases run in parallel.
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 import concurrent.futures
 import hashlib
+import json
 import os
 import re
 import shutil
@@ -315,9 +317,9 @@ def clean_env() -> dict[str, str]:
 @dataclass
 class Outcome:
     make: subprocess.CompletedProcess[str]
-    nav: subprocess.CompletedProcess[str]
     before: dict[str, str]
     after: dict[str, str]
+    nav: subprocess.CompletedProcess[str] | None = None  # nav_reports, after all the makes
 
 
 def run_case(case: Case, base: Path) -> Outcome:
@@ -328,10 +330,41 @@ def run_case(case: Case, base: Path) -> Outcome:
     made = subprocess.run(["make"], cwd=repo, env=clean_env(),
                           capture_output=True, text=True, timeout=300)
     after = outputs_digest(repo)
-    env = clean_env() | {"PYTHONPATH": str(repo)}
-    nav = subprocess.run([str(PY), "-m", "nav", "report", "--data", str(repo / "data")], cwd=repo,
-                         env=env, capture_output=True, text=True, timeout=120)
-    return Outcome(made, nav, before, after)
+    return Outcome(made, before, after)
+
+
+NAV_REPORTS = r"""
+import contextlib, io, json, sys, traceback
+from nav.__main__ import main
+out = {}
+for data in sys.argv[1:]:
+    stdout, stderr = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
+        try:
+            code = main(["report", "--data", data])
+        except SystemExit as exc:
+            code = exc.code if isinstance(exc.code, int) else 1
+        except Exception:
+            traceback.print_exc()
+            code = 1
+    out[data] = [code, stdout.getvalue(), stderr.getvalue()]
+print(json.dumps(out))
+"""
+"""``python -m nav report --data D`` for many D in one interpreter: the command
+line's ``main`` as ``python -m nav`` calls it, its exit status (``SystemExit``
+included) and its output. One interpreter for all cases instead of one each
+(a start and the imports: a quarter of a second per case)."""
+
+
+def nav_reports(repos: list[Path]) -> list[subprocess.CompletedProcess[str]]:
+    """``python -m nav report --data REPO/data`` of each repository (``NAV_REPORTS``)."""
+    env = clean_env() | {"PYTHONPATH": str(ROOT)}
+    data = [str(r / "data") for r in repos]
+    res = subprocess.run([str(PY), "-c", NAV_REPORTS, *data], cwd=ROOT, env=env,
+                         capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    out = json.loads(res.stdout)
+    return [subprocess.CompletedProcess(["nav", "report", "--data", d], *out[d]) for d in data]
 
 
 @pytest.fixture(scope="module")
@@ -342,7 +375,10 @@ def outcomes(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Outcome]:
     workers = max(2, min(8, (os.cpu_count() or 2) + 1))
     with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
         futures = {c.id: pool.submit(run_case, c, base) for c in CASES}
-        return {cid: f.result() for cid, f in futures.items()}
+        outcomes = {cid: f.result() for cid, f in futures.items()}
+    for cid, nav in zip(outcomes, nav_reports([base / cid for cid in outcomes])):
+        outcomes[cid].nav = nav
+    return outcomes
 
 
 def own_stderr_lines(stderr: str) -> list[str]:
