@@ -124,6 +124,28 @@ def load_book(root: Path, config: Path, toc: Path) -> Book:
                 MdParserConfig(**md), nb_config, list(parse_toc_yaml(toc)))
 
 
+def cached_book(root: Path, config: Path, toc: Path, key: str) -> Book:
+    """``load_book``, kept in ``_build/.preexec-book.pickle`` under the memo's
+    key (the configuration, the toc, the environment and this script): the
+    Jupyter Book configuration machinery is imported only when one of them
+    changed (0.3-0.4 s of every build that reads a chapter)."""
+    import pickle
+
+    file = root / "_build" / ".preexec-book.pickle"
+    try:
+        kept_key, book = pickle.loads(file.read_bytes())
+        if kept_key == key and isinstance(book, Book) and book.root == root:
+            return book
+    except Exception:  # missing, unreadable or from another version: build it again
+        pass
+    book = load_book(root, config, toc)
+    file.parent.mkdir(parents=True, exist_ok=True)
+    tmp = file.with_name(file.name + ".tmp")
+    tmp.write_bytes(pickle.dumps((key, book)))
+    os.replace(tmp, file)
+    return book
+
+
 @dataclass
 class Chapter:
     path: Path
@@ -515,7 +537,7 @@ def main(argv: list[str] | None = None) -> int:
     memo = Memo(root, memo_key(config, toc, digests))
     if all_current(memo, digests):
         return 0
-    book = load_book(root, config, toc)
+    book = cached_book(root, config, toc, memo.key)
     from jupyter_cache import get_cache
 
     cache = get_cache(book.cache_dir)
