@@ -197,3 +197,41 @@ def test_errata_glue_publishes_every_key_the_errata_prose_uses(published):
     assert set(glued) == prose - cell
     text = {m["nav"]["key"]: m["nav"]["text"] for _, m in published}
     assert text["st_nea"] == "333" and text["vb_lit"] == "P(3:6,3:6)"
+
+
+def _constrained_log_figure():
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(5.0, 4.0), layout="constrained")
+    axes = fig.subplots(2, 1, sharex=True)
+    x = np.logspace(-2, 2, 50)
+    for i, ax in enumerate(axes):
+        ax.loglog(x, x ** (i + 1), label=f"x^{i + 1}")
+        ax.set_ylabel(f"power {i + 1} [unit]")
+    axes[-1].set_xlabel("time [h]")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center")
+    return fig
+
+
+def test_render_is_what_ipythons_formatters_make():
+    """Oracle: IPython's inline formatters (``print_figure``, tight bounding box),
+    which lay the figure out again for each format. ``style.render`` lays it out
+    once: the same SVG size and PDF page size (to 0.05 pt: the one layout is
+    measured with one renderer's text metrics), and the PDF is a PDF."""
+    import base64
+    import re
+
+    from IPython.core.pylabtools import print_figure
+
+    from nav.book import style
+
+    svg_ref = print_figure(_constrained_log_figure(), "svg")
+    pdf_ref = print_figure(_constrained_log_figure(), "pdf")
+    bundle = style.render(_constrained_log_figure())
+    assert set(bundle) == {"text/plain", "image/svg+xml", "application/pdf"}
+    size = lambda svg: [float(v) for v in re.search(r'viewBox="([^"]+)"', svg).group(1).split()]  # noqa: E731
+    assert size(bundle["image/svg+xml"]) == pytest.approx(size(svg_ref), abs=0.05)
+    pdf = base64.b64decode(bundle["application/pdf"])
+    box = lambda pdf: [float(v) for v in re.search(rb"/MediaBox \[([^\]]+)\]", pdf).group(1).split()]  # noqa: E731
+    assert pdf.startswith(b"%PDF") and box(pdf) == pytest.approx(box(pdf_ref), abs=0.05)
+    assert bundle["text/plain"] == "<Figure size 500x400 with 2 Axes>"
