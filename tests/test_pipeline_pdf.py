@@ -46,29 +46,6 @@ def test_make_builds_side_by_side_and_ships_its_pdf(project: Path, first_build) 
     assert _linking_pages(site) == sorted(p.name for p in site.glob("*.html"))
 
 
-@pytest.mark.skipif(not _have_tex(), reason="no TeX: run `make system-deps`")
-def test_failed_pdf_publishes_no_site_and_make_html_links_no_stale_pdf(project: Path,
-                                                                      first_build) -> None:
-    """A LaTeX-only error: `make` fails and keeps the last site; `make html` then links no PDF."""
-    chapter = project / "book" / "plain.md"
-    good = chapter.read_text()
-    site = project / "_build" / "html"
-    before = {p.name: p.read_bytes() for p in site.iterdir() if p.is_file()}
-    chapter.write_text(good + "\n```{raw} latex\n\\thiscommanddoesnotexist\n```\n")
-    bump(chapter)
-    try:
-        result = make(project)
-        assert result.returncode != 0
-        assert "Undefined control sequence" in result.stdout + result.stderr, result.stdout[-3000:]
-        assert {p.name: p.read_bytes() for p in site.iterdir() if p.is_file()} == before
-        result = make(project, "html")
-        assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-        assert not (site / PDF_NAME).exists() and _linking_pages(site) == []
-    finally:
-        chapter.write_text(good)
-        bump(chapter)
-
-
 # --- interrupted builds --------------------------------------------------------
 def _whole_outputs(project: Path) -> tuple[bytes, bytes]:
     """The published site page and PDF; both must be complete files."""
@@ -160,3 +137,28 @@ def test_interrupted_build_keeps_the_last_good_outputs(full_build: Path, phase, 
     if phase != "publishing":
         assert page == before_page and pdf == before_pdf
     _rebuilds(project, value)
+
+
+# Last: it leaves an edited chapter restored, which the next full build would
+# build again (the interrupt tests before it start from the built book).
+@pytest.mark.skipif(not _have_tex(), reason="no TeX: run `make system-deps`")
+def test_failed_pdf_publishes_no_site_and_make_html_links_no_stale_pdf(project: Path,
+                                                                      first_build) -> None:
+    """A LaTeX-only error: `make` fails and keeps the last site; `make html` then links no PDF."""
+    chapter = project / "book" / "plain.md"
+    good = chapter.read_text()
+    site = project / "_build" / "html"
+    before = {p.name: p.read_bytes() for p in site.iterdir() if p.is_file()}
+    chapter.write_text(good + "\n```{raw} latex\n\\thiscommanddoesnotexist\n```\n")
+    bump(chapter)
+    try:
+        result = make(project)
+        assert result.returncode != 0
+        assert "Undefined control sequence" in result.stdout + result.stderr, result.stdout[-3000:]
+        assert {p.name: p.read_bytes() for p in site.iterdir() if p.is_file()} == before
+        result = make(project, "html")
+        assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+        assert not (site / PDF_NAME).exists() and _linking_pages(site) == []
+    finally:
+        chapter.write_text(good)
+        bump(chapter)
