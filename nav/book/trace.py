@@ -262,8 +262,10 @@ def _builder_where(builder: Callable[..., Any]) -> tuple[str, str, int] | None:
 def _traced(recorder: _Recorder, builder: Callable[..., Any], args: Any, kw: Any) -> Any:
     with _LOCK:
         patched = _watch(recorder)
-        # the graph has Python functions only; C calls were 55-65 % of the events
-        profile = cProfile.Profile(builtins=False)
+        # builtins=True although the graph uses Python functions only (C calls
+        # are 55-65 % of the events): without it, Python 3.13.0's cProfile once
+        # missed the two outermost nav calls of a builder (check-cross failed)
+        profile = cProfile.Profile()
         try:
             profile.enable()
             try:
