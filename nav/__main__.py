@@ -12,6 +12,7 @@ exits with status 2.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import os
@@ -43,6 +44,13 @@ def _audit(event: str, args: tuple) -> None:
         _OPENED.append(os.fspath(args[0]))
 
 
+@functools.cache
+def _watch_opens() -> None:
+    """Install ``_audit`` once per process (an audit hook cannot be removed: one
+    per ``main`` call would pile up when ``main`` runs many times in one process)."""
+    sys.addaudithook(_audit)
+
+
 def _files_read(data_dir: Path) -> set[str]:
     """The names of the files of ``data_dir`` opened so far in this process:
     those the loaders read (an audit hook, set by ``main``; no list to keep)."""
@@ -62,7 +70,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     try:
-        sys.addaudithook(_audit)
+        _watch_opens()
         assumptions = load(args.data)
         physics = scenario_data.load(args.data)
         from . import vrw

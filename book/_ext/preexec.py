@@ -52,6 +52,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import record_reader  # noqa: E402  (beside this file: the digests the record uses too)
+
 MARK = "\x1enav-exec-deps\x1e"
 DEPS_DIR = ".exec_deps"
 PROBE = r'''
@@ -139,11 +142,17 @@ def cached_book(root: Path, config: Path, toc: Path, key: str) -> Book:
     except Exception:  # missing, unreadable or from another version: build it again
         pass
     book = load_book(root, config, toc)
-    file.parent.mkdir(parents=True, exist_ok=True)
-    tmp = file.with_name(file.name + ".tmp")
-    tmp.write_bytes(pickle.dumps((key, book)))
-    os.replace(tmp, file)
+    _write_whole(file, pickle.dumps((key, book)))
     return book
+
+
+def _write_whole(path: Path, data: bytes) -> None:
+    """``path`` gets ``data`` through a temporary file beside it: a reader (or an
+    interrupted build) never finds half a file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_bytes(data)
+    os.replace(tmp, path)
 
 
 @dataclass
@@ -219,10 +228,7 @@ class Memo:
         self.fresh["files"][str(path)] = {"sha": sha, "hashkey": ch.hashkey if ch else None}
 
     def save(self) -> None:
-        self.file.parent.mkdir(parents=True, exist_ok=True)
-        tmp = self.file.with_name(self.file.name + ".tmp")
-        tmp.write_text(json.dumps(self.fresh, indent=1, sort_keys=True) + "\n")
-        os.replace(tmp, self.file)
+        _write_whole(self.file, (json.dumps(self.fresh, indent=1, sort_keys=True) + "\n").encode())
 
 
 @dataclass
@@ -273,10 +279,7 @@ class Digests:
                       if p.is_file() and "__pycache__" not in p.parts) if data.is_dir() else []
 
     def environment(self) -> str:
-        lock = self.root / "uv.lock"
-        h = hashlib.sha256(sys.version.encode())
-        h.update(lock.read_bytes() if lock.is_file() else b"")
-        return h.hexdigest()
+        return record_reader.environment_digest(self.root)
 
 
 def dependency_record(probe: dict, digests: Digests) -> dict:

@@ -370,10 +370,11 @@ def _nav_report(app: Sphinx, digests: dict[str, dict[str, str]]) -> Any:
     or the interpreter changed (the result kept beside the output, by the
     record's ``digests`` of nav/ and data/)."""
     root, data = _root(app), _data_dir(app)
-    h = hashlib.sha256(f"{sys.version}\0{data.resolve()}\0".encode())
+    h = hashlib.sha256(f"{data.resolve()}\0".encode())
     h.update(json.dumps(digests, sort_keys=True).encode())
     extra = [] if data.resolve() == (root / "data").resolve() else sorted(data.rglob("*"))  # NAV_DATA_DIR
-    for p in [*extra, root / "uv.lock"]:
+    h.update(record_reader.environment_digest(root).encode())
+    for p in extra:
         if p.is_file() and "__pycache__" not in p.parts:
             h.update(p.as_posix().encode() + b"\0" + hashlib.sha256(p.read_bytes()).digest())
     cache = Path(app.outdir).parent / ".nav-report.json"

@@ -177,6 +177,17 @@ def tree_key(root: Path) -> str:
                        for p in _source_files(root))
 
 
+def environment_digest(root: Path) -> str:
+    """SHA-256 of the interpreter version and ``root/uv.lock``: what a result
+    computed by this environment depends on besides the sources."""
+    import sys
+
+    lock = root / "uv.lock"
+    h = hashlib.sha256(sys.version.encode())
+    h.update(lock.read_bytes() if lock.is_file() else b"")
+    return h.hexdigest()
+
+
 def file_digests(root: Path, top: str) -> dict[str, str]:
     """``{relative path: sha256}`` of the files under ``root/top`` that the build reads."""
     return {
