@@ -259,6 +259,21 @@ def _builder_where(builder: Callable[..., Any]) -> tuple[str, str, int] | None:
     return (f"{builder.__module__}.{builder.__qualname__}", *_where(code))
 
 
+def _restart_monitoring() -> None:
+    """Python 3.12+ (``cProfile`` on ``sys.monitoring``): re-enable every event
+    location a monitoring callback disabled before this profile starts.
+
+    A hypothesis, not a diagnosis: two CI builds on Python 3.13.0 profiled a
+    builder without its outermost nav calls (``nav.whatif.horizon_rows`` in
+    chapter 8, ``nav.conventions.allan_curves`` in chapter 9) while their
+    callees were there, functions the chapter had run under an earlier profile;
+    locations left disabled for the profiler's tool id would do that. Not
+    reproduced outside those builds."""
+    monitoring = getattr(sys, "monitoring", None)
+    if monitoring is not None:
+        monitoring.restart_events()
+
+
 def _traced(recorder: _Recorder, builder: Callable[..., Any], args: Any, kw: Any) -> Any:
     with _LOCK:
         patched = _watch(recorder)
@@ -266,6 +281,7 @@ def _traced(recorder: _Recorder, builder: Callable[..., Any], args: Any, kw: Any
         # are 55-65 % of the events): without it, Python 3.13.0's cProfile once
         # missed the two outermost nav calls of a builder (check-cross failed)
         profile = cProfile.Profile()
+        _restart_monitoring()
         try:
             profile.enable()
             try:
