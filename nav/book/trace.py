@@ -93,19 +93,22 @@ class _Recorder:
         self.main: str | None = None
         self.reads: dict[int, tuple[Any, set[str]]] = {}
         self.data_dirs: set[Path] = set()
+        self.graph: dict[types.CodeType, set[types.CodeType]] = {}
 
     def calls_from(self, profile: cProfile.Profile, builder: Callable[..., Any]) -> None:
-        """The nav functions of a profile, and ``main`` (``_main``). Nothing here
-        depends on timings or on how an interpreter compiles comprehensions
-        (inlined from Python 3.12): the record is the same on every run."""
-        graph: dict[types.CodeType, set[types.CodeType]] = {}
+        """The nav functions of a profile, and ``main`` (``_main``), joined with
+        those of the profiles recorded before (``run`` profiles some builders
+        twice). Nothing here depends on timings or on how an interpreter
+        compiles comprehensions (inlined from Python 3.12): the record is the
+        same on every run."""
         for entry in profile.getstats():
             if isinstance(entry.code, types.CodeType):
-                graph[entry.code] = {s.code for s in entry.calls or () if isinstance(s.code, types.CodeType)}
-        for code in graph:
+                self.graph.setdefault(entry.code, set()).update(
+                    s.code for s in entry.calls or () if isinstance(s.code, types.CodeType))
+        for code in self.graph:
             if _is_function(code) and _in_nav(code.co_filename):
                 self.calls[_code_name(code)] = _where(code)
-        self.main = _main(graph, getattr(inspect.unwrap(builder), "__code__", None))
+        self.main = _main(self.graph, getattr(inspect.unwrap(builder), "__code__", None))
 
     def read(self, obj: Any, name: str) -> None:
         if name.startswith("_"):
@@ -259,21 +262,6 @@ def _builder_where(builder: Callable[..., Any]) -> tuple[str, str, int] | None:
     return (f"{builder.__module__}.{builder.__qualname__}", *_where(code))
 
 
-def _restart_monitoring() -> None:
-    """Python 3.12+ (``cProfile`` on ``sys.monitoring``): re-enable every event
-    location a monitoring callback disabled before this profile starts.
-
-    A hypothesis, not a diagnosis: two CI builds on Python 3.13.0 profiled a
-    builder without its outermost nav calls (``nav.whatif.horizon_rows`` in
-    chapter 8, ``nav.conventions.allan_curves`` in chapter 9) while their
-    callees were there, functions the chapter had run under an earlier profile;
-    locations left disabled for the profiler's tool id would do that. Not
-    reproduced outside those builds."""
-    monitoring = getattr(sys, "monitoring", None)
-    if monitoring is not None:
-        monitoring.restart_events()
-
-
 def _traced(recorder: _Recorder, builder: Callable[..., Any], args: Any, kw: Any) -> Any:
     with _LOCK:
         patched = _watch(recorder)
@@ -281,7 +269,6 @@ def _traced(recorder: _Recorder, builder: Callable[..., Any], args: Any, kw: Any
         # are 55-65 % of the events): without it, Python 3.13.0's cProfile once
         # missed the two outermost nav calls of a builder (check-cross failed)
         profile = cProfile.Profile()
-        _restart_monitoring()
         try:
             profile.enable()
             try:
@@ -300,6 +287,14 @@ def run(builder: Callable[..., Any], *args: Any, **kw: Any) -> tuple[Any, dict[s
     where = _builder_where(builder)
     provenance: dict[str, Any] = {}
     presentation = where is not None and Path(where[1]).parts[:2] == ("nav", "book")
+    if (where is None or presentation) and recorder.main is not None:
+        # the function is found among the calls: profile a second run and join
+        # the graphs. Python 3.13.0's cProfile now and then missed a builder's
+        # outermost nav calls (their callees recorded), so that a callee was
+        # named (2 of 7 CI builds); a function one profile lost, the other has,
+        # and it reaches more than its callees. Builders are pure: the second
+        # result is dropped.
+        _traced(recorder, builder, args, kw)
     if presentation:
         provenance["shown_by"] = dict(zip(("function", "file", "line"), where))
     if (where is None or presentation) and recorder.main is not None:
