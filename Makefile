@@ -203,11 +203,17 @@ $(STAMPS)/executed: $(INPUTS) $(STAMPS)/data
 	@$(PY) book/_ext/preexec.py $(CURDIR) 2>&1 | { grep --line-buffered -v -E 'IPKernelApp|NbParserConfig' || [ $$? = 1 ]; }
 	@touch $@
 
+# The results of `python -m nav report --json`, for the results record (book/_ext/record.py).
+NAV_REPORT := $(STAGE_OUT)/nav-report.json
+$(NAV_REPORT): $(SOURCES.nav) $(SOURCES.data) $(ENV_STAMP) $(STAMPS)/data
+	@mkdir -p $(@D)
+	@$(PY) -m nav report --json --data $(or $(NAV_DATA_DIR),data) > $@.tmp && mv $@.tmp $@
+
 # The HTML build writes into $(STAGE) and its stamp says how the stage links
 # the PDF (mk/review.mk): "pending" (this make run builds the PDF beside it:
 # publish.py copies it into the site and checks its digest), "linked" (a PDF
 # of these sources was copied in by the build) or "none".
-$(STAMPS)/html-stage: $(STAMPS)/executed
+$(STAMPS)/html-stage: $(STAMPS)/executed $(NAV_REPORT)
 	@echo "==> building HTML (outputs from the execution cache; errors and warnings fail the build)"
 	@$(HTML_ENV) $(JB) --path-output $(STAGE) $(JB_FLAGS) --builder html 2>&1 | tee $(STAGE)/html.log | $(LOG_FILTER)
 	@if [ -n "$(HTML_ENV)" ]; then echo pending; elif [ -f $(STAGE_OUT)/html/$(PDF_NAME) ]; then echo linked; else echo none; fi > $@

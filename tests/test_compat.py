@@ -107,10 +107,10 @@ def test_the_rule_sees_each_kind_of_internal_use(snippet: str) -> None:
 
 
 def test_what_compat_itself_does_is_seen_by_the_rule() -> None:
-    """Moved back out of compat.py, its own code would fail the layout test (7 of its 22
+    """Moved back out of compat.py, its own code would fail the layout test (6 of its 13
     touchpoints are visible to ``ast``: private names, getattr strings, patched imports; the
-    others are public-looking names of internal objects: a doctree key, template context)."""
-    assert len(violations(ast.parse(COMPAT.read_text(encoding="utf-8")), set())) >= 7
+    others are public-looking names of internal objects: a configuration object, template context)."""
+    assert len(violations(ast.parse(COMPAT.read_text(encoding="utf-8")), set())) >= 6
 
 
 def _locked() -> dict[str, str]:

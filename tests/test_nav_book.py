@@ -86,21 +86,51 @@ def test_display_units_are_si_scales():
 
 @pytest.fixture
 def published(monkeypatch):
-    out = []
+    """What the chapter helper put in the chapter record, in call order: ``(None, {"nav": entry})``."""
     import IPython.display
 
-    monkeypatch.setattr(IPython.display, "display", lambda data, raw, metadata: out.append((data, metadata)))
+    from nav.book import record_schema
+
+    out = []
+
+    class Logged(record_schema.ChapterRecord):
+        def value(self, key, *args):
+            super().value(key, *args)
+            out.append((None, {"nav": self.values[key]}))
+
+        def figure(self, key, *args):
+            super().figure(key, *args)
+            out.append((None, {"nav": self.figures[key]}))
+
+        def table(self, key, *args):
+            super().table(key, *args)
+            out.append((None, {"nav": self.tables[key]}))
+
+    monkeypatch.setattr(chapter, "RECORD", Logged())
+    monkeypatch.setattr(IPython.display, "display", lambda *args, **kw: None)
     return out
 
 
-def test_num_glues_like_myst_nb_with_nav_metadata(published):
+def test_num_is_recorded_with_its_si_value_and_printed_text(published):
     C = chapter.Chapter(".")
     assert C.num("sigma_deg", 0.5 * units.DEG, "deg", 3) is None  # a cell ending with it shows nothing
-    data, meta = published[0]
-    assert data == {chapter.GLUE_PREFIX + "text/markdown": "0.5", chapter.GLUE_PREFIX + "text/plain": "0.5"}
-    assert meta["scrapbook"] == {"name": "sigma_deg", "mime_prefix": chapter.GLUE_PREFIX}
-    assert meta["nav"] == {"key": "sigma_deg", "value": pytest.approx(0.5 * units.DEG), "si_unit": "rad",
-                           "unit": "deg", "text": "0.5"}  # SI value and unit, printed text and display unit
+    assert published[0][1]["nav"] == {"key": "sigma_deg", "value": pytest.approx(0.5 * units.DEG),
+                                      "si_unit": "rad", "unit": "deg", "text": "0.5", "si": True}
+    C.text("name", "LN-100S")
+    assert published[1][1]["nav"] == {"key": "name", "value": None, "si_unit": None, "unit": "",
+                                      "text": "LN-100S", "si": False}  # a text is no SI value
+    C.num("bad", math.nan, "deg")
+    assert published[2][1]["nav"]["value"] == "nan"  # the record is JSON: a NaN is its text
+
+
+def test_chapter_record_is_json(published):
+    import json
+
+    C = chapter.Chapter(".")
+    C.num("a", 1.0, "s")
+    C.table("tab-x", lambda n: "x" * n, 3)
+    rec = json.loads(json.dumps(chapter.chapter_record(), allow_nan=False))
+    assert rec["values"]["a"]["value"] == 1.0 and rec["tables"]["tab-x"]["provenance"] == {}
 
 
 def test_glue_prefix_is_myst_nb_s():
@@ -111,9 +141,7 @@ def test_glue_prefix_is_myst_nb_s():
 def test_table_carries_provenance(published):
     C = chapter.Chapter(".")
     C.table("tab-x", lambda n: "x" * n, 3)
-    data, meta = published[0]
-    assert data == {"text/plain": "'xxx'"}
-    assert meta["nav"] == {"key": "tab-x", "kind": "table", "provenance": {}}
+    assert published[0][1]["nav"] == {"key": "tab-x", "kind": "table", "provenance": {}, "values": None}
 
 
 @pytest.mark.heavy
@@ -226,7 +254,7 @@ def test_errata_glue_publishes_every_key_the_errata_prose_uses(published):
     errata_glue.publish(C, refuted_claims.refuted_claims(entry_interface.entry_results(
         C.A, scenario_data.load(root / "data"))), memo_specs.data_changes(C.A))
     glued = [m["nav"]["key"] for _, m in published]
-    prose = set(re.findall(r"\{glue:md\}`([^:`]+)", (root / "book" / "ch6_errata.md").read_text(encoding="utf-8")))
+    prose = set(re.findall(r"\{val\}`([^`]+)`", (root / "book" / "ch6_errata.md").read_text(encoding="utf-8")))
     cell = {"imp_worst_pct", "imp_worst_row", "imp_memo_att_pct", "imp_memo_pos_pct"}  # glued in the chapter's cell
     assert len(glued) == len(set(glued))
     assert set(glued) == prose - cell

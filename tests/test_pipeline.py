@@ -50,14 +50,12 @@ USES_NAV = HEADER + """
 # Uses nav
 
 ```{code-cell} ipython3
-from pathlib import Path
-import nav.data
-from myst_nb import glue
-A = nav.data.load(Path.cwd().parent / "data")
-glue("horizon", A.scenario.horizon_s / 3600.0, display=False)
+from nav.book import chapter
+C = chapter.start()
+C.num("horizon", C.A.scenario.horizon_s, "h", 3)
 ```
 
-The horizon is {glue:text}`horizon:.1f` h.
+The horizon is {val}`horizon` h.
 """
 
 PLAIN = HEADER + """
@@ -193,7 +191,7 @@ def test_good_build_publishes_the_site(project: Path, first_build) -> None:
     page = (project / "_build" / "html" / "uses_nav.html").read_text()
     horizon = float((project / "data" / "scenario.toml").read_text()
                     .split("horizon_h")[1].split("=")[1].split()[0])
-    assert f'<span class="pasted-text">{horizon:.1f}</span> h' in page
+    assert f'<span>{horizon:g}</span> h' in page  # the chapter record's text, by the {val} role
 
 
 def test_sphinx_executed_nothing(project: Path, first_build) -> None:
@@ -276,7 +274,7 @@ def test_editing_data_reexecutes_the_chapters_that_read_data(project: Path, firs
                                text.replace(f"horizon_h = {old}", "horizon_h = 31.5"))
     assert executed(result) == {"uses_nav"}
     page = (project / "_build" / "html" / "uses_nav.html").read_text()
-    assert '<span class="pasted-text">31.5</span> h' in page
+    assert '<span>31.5</span> h' in page
 
 
 def test_editing_a_data_file_no_chapter_reads_executes_nothing(project: Path, first_build) -> None:
@@ -323,6 +321,38 @@ def test_broken_cell_fails_the_pdf_build(broken: Path) -> None:
     assert result.returncode != 0
     assert "plain" in output and "ZeroDivisionError" in output, output[-3000:]
     assert not (broken / "_build" / "pdf" / "em-3455-00-005.pdf").exists()
+
+
+def test_a_value_the_chapter_did_not_glue_is_an_error(project: Path, first_build) -> None:
+    """``{val}`key``` reads the chapter record its kernel wrote: a key no ``C.num`` gave fails the
+    build with a line naming the key, and the last good site stays."""
+    chapter = project / "book" / "uses_nav.md"
+    good = chapter.read_text()
+    chapter.write_text(good + "\nAnd {val}`never_glued` more.\n")
+    bump(chapter)
+    try:
+        result = make(project, "html")
+        output = result.stdout + result.stderr
+        assert result.returncode != 0
+        assert "never_glued" in output and "glued no value" in output, output[-3000:]
+        assert "never_glued" not in (project / "_build" / "html" / "uses_nav.html").read_text()
+    finally:
+        chapter.write_text(good)
+        bump(chapter)
+
+
+def test_the_chapter_record_is_the_kernels(project: Path, first_build) -> None:
+    """The record of uses_nav (written by its kernel's last cell) carries the value in SI and as
+    printed; the index names it; plain.md, which glued nothing, has an empty record."""
+    folder = project / "_build" / "stage" / "_build" / ".chapter_records"
+    index = json.loads((folder / "index.json").read_text())
+    assert set(index) == NOTEBOOKS
+    entry = json.loads((folder / f"{index['uses_nav']}.json").read_text())["values"]["horizon"]
+    horizon_h = float((project / "data" / "scenario.toml").read_text()
+                      .split("horizon_h")[1].split("=")[1].split()[0])
+    assert entry["value"] == pytest.approx(horizon_h * 3600.0) and entry["si_unit"] == "s"
+    assert entry["unit"] == "h" and entry["text"] == f"{horizon_h:g}"
+    assert json.loads((folder / f"{index['plain']}.json").read_text()) == {}
 
 
 def test_unresolved_reference_is_an_error(project: Path, first_build) -> None:

@@ -136,9 +136,10 @@ def test_record_report_is_the_cli(record: dict) -> None:
 
 
 def _html_tables(page: Path) -> dict[str, list[list[str]]]:
-    parser = records._Tables()
-    parser.feed(page.read_text(encoding="utf-8"))
-    return {k: h + r for k, (h, r) in parser.tables.items()}
+    """The cells of each table of a built page, parsed from the HTML (not the doctree)."""
+    from test_book_tables import html_tables
+
+    return {k: t["head"] + t["body"] for k, t in html_tables(page).items()}
 
 
 def test_each_table_has_its_csv(html_dir: Path, record: dict) -> None:
@@ -290,25 +291,23 @@ def test_site_pdf_is_the_built_pdf(html_dir: Path) -> None:
 # --------------------------------------------------------------------------
 # unit tests
 # --------------------------------------------------------------------------
+def test_chapters_show_values_by_the_books_role_and_figures_by_their_label() -> None:
+    """Oracle: the chapters' own text. A value is shown with ``{val}`` (the chapter record), never
+    with a paste role of myst-nb (whose nodes the record would have to wrap to find); a glued
+    figure's key is its ``:name:``, by which the record finds its provenance."""
+    for md in sorted((ROOT / "book").glob("*.md")):
+        text = md.read_text(encoding="utf-8")
+        assert not re.findall(r"\{glue(?::(?:text|md|any))?\}`", text), md.name
+        assert not re.findall(r"```\{glue(?::(?:md|any|math))?\}", text), md.name
+        for key, name in re.findall(r"```\{glue:figure\} (\S+)\n(?::[a-z]+:.*\n)*?:name: (\S+)", text):
+            assert key == name, (md.name, key, name)
+    assert re.findall(r"```\{glue:figure\} (\S+)\n:name: (\S+)", "```{glue:figure} a\n:name: b\n")  # the rule sees one
+
+
 def test_blob_id_is_gits() -> None:
     data = (ROOT / "data" / "gyros.toml").read_bytes()
     out = subprocess.run(["git", "hash-object", "--stdin"], input=data, capture_output=True, check=True)
     assert record_reader.blob_id(data) == out.stdout.decode().strip()
-
-
-def test_glued_value_prefers_nav_metadata() -> None:
-    nav = {"data": {"text/plain": "1.62"}, "metadata": {"nav": {"key": "a", "value": 0.0283, "unit": "deg",
-                                                              "text": "1.62"}}}
-    assert record_reader.glued_value("a", nav) == {"key": "a", "value": 0.0283, "si_unit": None, "unit": "deg",
-                                                   "text": "1.62", "si": True}  # a schema-1 output: no si_unit
-    nav["metadata"]["nav"]["si_unit"] = "rad"
-    assert record_reader.glued_value("a", nav)["si_unit"] == "rad"
-    text = {"data": {"text/plain": "x"}, "metadata": {"nav": {"key": "t", "value": None, "unit": "", "text": "x"}}}
-    assert record_reader.glued_value("t", text)["si"] is False  # a text is no SI value
-    plain = {"data": {"text/plain": "np.float64(2.5)"}, "metadata": {}}
-    assert record_reader.glued_value("b", plain)["value"] == 2.5
-    assert record_reader.glued_value("c", {"data": {"text/plain": "'LN-100S'"}})["value"] == "LN-100S"
-    assert record_reader.glued_value("f", {"data": {"image/png": "...", "text/plain": "<Figure>"}}) is None
 
 
 def test_compare_finds_changes_beyond_rtol() -> None:

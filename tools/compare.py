@@ -1,4 +1,4 @@
-"""Comparison of two results records (``book/_ext/record.py``): what changed.
+"""Comparison of two results records (schema: ``nav/book/record_schema.py``): what changed.
 
 ``compare(old, new, rtol)`` returns the changed, unchanged, added and removed
 values, the changed table cells, ``nav report`` results and figure curves,
@@ -45,8 +45,13 @@ import io
 import math
 import re
 import tomllib
+import sys
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from nav.book import record_schema as schema  # noqa: E402  (the record's schema, documented there)
 
 
 NEAR_ZERO: dict[str, float] = {
@@ -210,9 +215,8 @@ def _values(old: dict, new: dict, rtol: float, diff: Diff) -> None:
     scales, results = _scales(nv), _report_results(old, new)
     for key in sorted(ov.keys() & nv.keys()):
         o, n = ov[key], nv[key]
-        number = o.get("value") is not None and not isinstance(o.get("value"), str)
-        a, b = (o["value"], n["value"]) if number else (o.get("text") or o.get("value"),
-                                                        n.get("text") or n.get("value"))
+        number = schema.is_number(o)
+        a, b = schema.compared(o, number), schema.compared(n, number)
         differs, rel = relative(a, b)
         if differs and (rel is None or abs(rel) > rtol):
             si_unit = n.get("si_unit", o.get("si_unit"))

@@ -10,19 +10,16 @@ worktree ``_build/diff/wt-<commit>`` with ``make html``:
 * with this checkout's ``.venv`` when its ``uv.lock`` is the same, else with
   its own environment, installed once per lock digest in
   ``_build/envs/<digest>`` (``uv sync --locked``);
-* a revision whose build writes a record (``_build/html/record.json``) gives
-  that record; an older one is read from its own executed chapters with this
-  revision's reader (``record_reader``: the glue data myst-nb stores beside
-  the executed notebooks), its pages (tables) and its ``nav report --json``.
+* the revision's build writes its record (``_build/html/record.json``); a
+  revision from before ``FIRST_RECORD`` writes none and is refused
+  (``NoRevision``: one line, exit status 2).
 """
 
 from __future__ import annotations
 
 import hashlib
-import html.parser
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -34,6 +31,8 @@ sys.path.insert(0, str(ROOT / "book" / "_ext"))
 import record_reader  # noqa: E402
 
 RELEASE_TAGS = "rev-*"
+FIRST_RECORD = "ea4dfc7"
+"""The first commit whose build writes ``record.json``."""
 KEEP_ENV = {"HOME", "PATH", "LANG", "LC_ALL", "TMPDIR", "USER", "TERM", "UV_CACHE_DIR",
             "UV_OFFLINE", "UV_INDEX_URL", "UV_EXTRA_INDEX_URL", "UV_FIND_LINKS", "PIP_INDEX_URL",
             "PIP_FIND_LINKS", "XDG_CACHE_HOME", "SOURCE_DATE_EPOCH", "BOOK_JOBS"}
@@ -163,89 +162,10 @@ def record_of(rev: str) -> dict[str, Any]:
     if record is None:
         wt = build_worktree(sha)
         path = wt / "_build" / "html" / "record.json"
-        record = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else legacy_record(wt)
+        if not path.is_file():
+            raise NoRevision(f"revision {rev!r} ({sha[:12]}) writes no results record: make diff compares "
+                             f"revisions from {FIRST_RECORD} on, the first that writes one")
+        record = json.loads(path.read_text(encoding="utf-8"))
         record["tree_key"] = key
         cache_put(record)
     return {**record, "commit": sha[:12], "revision": rev}
-
-
-# --------------------------------------------------------------------------
-# revisions from before the record: their executed chapters, pages and report
-# --------------------------------------------------------------------------
-GLUE_ROLE = re.compile(r"\{glue(?::(text|md|any))?\}`([^`]+)`")
-
-
-def _pasted_keys(book: Path) -> dict[str, set[str]]:
-    out: dict[str, set[str]] = {}
-    for md in sorted(book.glob("*.md")):
-        keys = set()
-        for kind, text in GLUE_ROLE.findall(md.read_text(encoding="utf-8")):
-            keys.add(text.rsplit(":", 1)[0] if kind in ("text", "md") and ":" in text else text)
-        out[md.stem] = keys
-    return out
-
-
-class _Tables(html.parser.HTMLParser):
-    """Tables of a built page: {id: (header rows, body rows)} (cell text)."""
-
-    def __init__(self) -> None:
-        super().__init__(convert_charrefs=True)
-        self.tables: dict[str, tuple[list[list[str]], list[list[str]]]] = {}
-        self._t: tuple[str, list, list] | None = None
-        self._part = "tbody"
-        self._cell: list[str] | None = None
-
-    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
-        a = dict(attrs)
-        if tag == "table":
-            self._t = (a.get("id") or "", [], [])
-        elif self._t and tag in ("thead", "tbody"):
-            self._part = tag
-        elif self._t and tag == "tr":
-            (self._t[1] if self._part == "thead" else self._t[2]).append([])
-        elif self._t and tag in ("td", "th"):
-            self._cell = []
-
-    def handle_endtag(self, tag: str) -> None:
-        if tag in ("td", "th") and self._t and self._cell is not None:
-            rows = self._t[1] if self._part == "thead" else self._t[2]
-            rows[-1].append(" ".join("".join(self._cell).split()))
-            self._cell = None
-        elif tag == "table" and self._t:
-            if self._t[0]:
-                self.tables[self._t[0]] = (self._t[1], self._t[2])
-            self._t = None
-
-    def handle_data(self, data: str) -> None:
-        if self._cell is not None:
-            self._cell.append(data)
-
-
-def page_tables(site: Path) -> dict[str, dict[str, Any]]:
-    tables = {}
-    for page in sorted(site.glob("*.html")):
-        parser = _Tables()
-        parser.feed(page.read_text(encoding="utf-8"))
-        for label, (header, rows) in parser.tables.items():
-            tables[label] = {"chapter": page.stem, "caption": "", "header": header, "rows": rows}
-    return tables
-
-
-def legacy_record(wt: Path) -> dict[str, Any]:
-    """The record of a built revision that wrote none (module docstring)."""
-    pasted = _pasted_keys(wt / "book")
-    values = {}
-    executed = record_reader.values_from_executed(wt / "_build" / "stage" / "_build" / "jupyter_execute")
-    for doc, entries in executed.items():
-        for key, entry in entries.items():
-            if key in pasted.get(doc, set()):
-                values[f"{doc}::{key}"] = {**entry, "chapter": doc, "appears": []}
-    report = subprocess.run([str(wt / ".venv/bin/python"), "-m", "nav", "report", "--json", "--data", "data"],
-                            cwd=wt, env=clean_env(PYTHONPATH=str(wt)), capture_output=True, text=True)
-    return {
-        "schema": "legacy (read from the executed chapters)",
-        "values": values, "tables": page_tables(wt / "_build" / "html"), "figures": {},
-        "digests": {top: record_reader.file_digests(wt, top) for top in ("data", "nav")},
-        "report": record_reader.normalize_report(json.loads(report.stdout), wt) if report.returncode == 0 else {},
-        "chapters": {},
-    }

@@ -15,7 +15,8 @@ changed requirement there makes ``uv sync --locked`` refuse the lock until
 --offline`` fails here for want of the index pages in the local cache), and
 ``uv.lock`` pins every one of these packages already.
 
-The touchpoints (22):
+The touchpoints (13; the 9 of myst-nb's glue, which the results record once
+wrapped, went with issue 22: the record is written by the chapters' kernels):
 
 * ``jupyter_book(argv)``, jupyter-book's command line with three changes
   (this was ``jb.py``): ``jupyter_book.sphinx.get_final_config`` wrapped to
@@ -39,11 +40,6 @@ The touchpoints (22):
 * ``notebook_hashkey``: jupyter-cache's ``create_hashed_notebook`` called
   without a cache (its hash does not use one) (1); ``pool_workers``: the
   ``_processes`` of a ``concurrent.futures`` pool (1).
-* ``glue_data`` (``document["nb_renderer"].renderer.nb_client.glue_data``),
-  ``wrap_paste`` (the ``run`` of myst-nb's six glue roles and directives) and
-  ``wrap_render`` (``NbElementRenderer.render_markdown``/``render_image``) (1
-  + 6 + 2): where the results record learns which glue key a pasted node
-  shows.
 * ``add_toc_page``: sphinx-external-toc's ``external_site_map`` (1);
   ``drop_thebe_scripts``: the ``filename``/``attributes`` of Sphinx's
   ``_JavaScript`` assets in the page context (1); ``set_pdf_button``:
@@ -210,65 +206,6 @@ def numref_domain(app: Any, wrap_env: Callable[[Any], Any]) -> None:
             return super()._resolve_numref_xref(wrap_env(env), *args)
 
     app.add_domain(NumrefStandardDomain, override=True)
-
-
-# --------------------------------------------------------------------------
-# myst-nb: glue data and the nodes the glue roles and directives paste
-# --------------------------------------------------------------------------
-def glue_data(document: Any) -> dict[str, Any] | None:
-    """The glue data of the notebook ``document`` was read from (None: not a notebook)."""
-    require("myst-nb")
-    if "nb_renderer" not in document:
-        return None
-    return document["nb_renderer"].renderer.nb_client.glue_data
-
-
-def wrap_paste(on_paste: Callable[[Any, str, bool, bool, list], None]) -> None:
-    """After each glue role or directive: ``on_paste(document, text, with_format, directive, nodes)``.
-
-    ``text`` is the role's text or the directive's argument (``key`` or
-    ``key:format``; ``with_format``: the role takes a format).
-    """
-    require("myst-nb")
-    from myst_nb.ext.glue import directives as d
-    from myst_nb.ext.glue import roles as r
-
-    for cls, with_format, directive in (
-            (r.PasteTextRole, True, False), (r.PasteMarkdownRole, True, False), (r.PasteRoleAny, False, False),
-            (d.PasteAnyDirective, False, True), (d.PasteMarkdownDirective, False, True),
-            (d.PasteFigureDirective, False, True)):
-        original = cls.run
-        if getattr(original, "wrapped_by", None) is on_paste:
-            continue
-
-        def run(self: Any, original: Any = original, with_format: bool = with_format,
-                directive: bool = directive) -> Any:
-            result = original(self)
-            out = result[0] if isinstance(result, tuple) else result
-            on_paste(self.document, self.arguments[0] if directive else self.text, with_format, directive, out)
-            return result
-
-        run.wrapped_by = on_paste  # type: ignore[attr-defined]
-        cls.run = run
-
-
-def wrap_render(on_render: Callable[[dict[str, Any], list], None]) -> None:
-    """After myst-nb renders a Markdown or image output: ``on_render(output_metadata, nodes)``."""
-    require("myst-nb")
-    from myst_nb.core.render import NbElementRenderer
-
-    for name in ("render_markdown", "render_image"):
-        original = getattr(NbElementRenderer, name)
-        if getattr(original, "wrapped_by", None) is on_render:
-            continue
-
-        def render(self: Any, data: Any, original: Any = original) -> Any:
-            out = original(self, data)
-            on_render(data.output_metadata or {}, out)
-            return out
-
-        render.wrapped_by = on_render  # type: ignore[attr-defined]
-        setattr(NbElementRenderer, name, render)
 
 
 # --------------------------------------------------------------------------

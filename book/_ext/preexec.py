@@ -17,7 +17,10 @@ snippet runs in the same kernel and records what the chapter actually used:
 the modules of ``sys.modules`` whose file lies in the repository (``nav/``...)
 and the data files whose records it read a field of
 (``nav.data.lineage.files_read()``: every record of ``nav.data`` knows its
-file; a chapter that never imported ``nav.data`` read none). The snippet's cell is removed before the
+file; a chapter that never imported ``nav.data`` read none), and writes the
+chapter record (``nav.book.record_schema``: every value, figure and table the
+chapter glued) to ``STAGE/.chapter_records/<hashkey>.json``, whose
+``index.json`` names each chapter's current one for Sphinx. The snippet's cell is removed before the
 notebook is cached, so the cache key is unchanged. The record, with a SHA-256
 of every file in it (and of ``uv.lock`` and the Python version), is kept in
 ``STAGE/.exec_deps/<hashkey>.json``; a cached chapter whose record is missing
@@ -55,11 +58,12 @@ from typing import Any, Iterator
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import compat  # noqa: E402  (beside this file: the internals of jupyter-cache and concurrent.futures)
 import record_reader  # noqa: E402  (beside this file: the digests the record uses too)
+from nav.book.record_schema import INDEX, RECORDS_DIR  # noqa: E402  (the chapter records)
 
 MARK = "\x1enav-exec-deps\x1e"
 DEPS_DIR = ".exec_deps"
 PROBE = r'''
-def __nav_exec_deps(root=%(root)r, mark=%(mark)r):
+def __nav_exec_deps(root=%(root)r, mark=%(mark)r, record=%(record)r):
     import json, os, sys
     root = os.path.realpath(root)
     skip = {os.path.realpath(p) for p in (sys.prefix, sys.base_prefix, sys.exec_prefix)}
@@ -81,6 +85,10 @@ def __nav_exec_deps(root=%(root)r, mark=%(mark)r):
             files = [str(x) for x in lineage.files_read()]
         except Exception:
             files = None
+    chapter = sys.modules.get("nav.book.chapter")
+    with open(record, "w", encoding="utf-8") as f:
+        json.dump(chapter.chapter_record() if hasattr(chapter, "chapter_record") else {}, f, allow_nan=False,
+                  sort_keys=True, ensure_ascii=False)
     print(mark + json.dumps({"modules": sorted(modules), "files_read": files}))
 __nav_exec_deps()
 del __nav_exec_deps
@@ -96,6 +104,7 @@ class Book:
     srcdir: Path
     cache_dir: Path
     deps_dir: Path
+    records_dir: Path
     md_config: Any
     nb_config: Any
     docnames: list[str]
@@ -131,7 +140,8 @@ def load_book(root: Path, config: Path, toc: Path) -> Book:
     if not cache_dir.is_absolute():
         cache_dir = root / cache_dir  # Sphinx runs in the repository root
     return Book(root, srcdir, cache_dir.resolve(), cache_dir.resolve().parent / DEPS_DIR,
-                MdParserConfig(**md), nb_config, list(parse_toc_yaml(toc)))
+                cache_dir.resolve().parent / RECORDS_DIR, MdParserConfig(**md), nb_config,
+                list(parse_toc_yaml(toc)))
 
 
 def cached_book(root: Path, config: Path, toc: Path, key: str) -> Book:
@@ -325,6 +335,7 @@ def drop(cache, record, deps_dir: Path) -> None:
         shutil.rmtree(cache.path / "executed" / record.hashkey, ignore_errors=True)
         NbCacheRecord.remove_records([record.pk], cache.db)
         (deps_dir / f"{record.hashkey}.json").unlink(missing_ok=True)
+        (deps_dir.parent / RECORDS_DIR / f"{record.hashkey}.json").unlink(missing_ok=True)
 
 
 def read_record(deps_dir: Path, hashkey: str) -> dict | None:
@@ -342,15 +353,17 @@ def repair(book: Book, cache, digests: Digests) -> list[str]:
         nb_file = cache.path / "executed" / record.hashkey / "base.ipynb"
         deps = read_record(book.deps_dir, record.hashkey)
         why = ("incomplete cache entry" if not nb_file.is_file()
-               else "no dependency record" if deps is None else is_current(deps, digests))
+               else "no dependency record" if deps is None
+               else "no chapter record" if not (book.records_dir / f"{record.hashkey}.json").is_file()
+               else is_current(deps, digests))
         if why is None:
             known.add(record.hashkey)
             continue
         drop(cache, record, book.deps_dir)
         dropped.append(f"{book.rel(Path(record.uri))} ({why})")
-    if book.deps_dir.is_dir():
-        for f in book.deps_dir.glob("*.json"):
-            if f.stem not in known:
+    for folder in (book.deps_dir, book.records_dir):
+        for f in folder.glob("*.json") if folder.is_dir() else ():
+            if f.stem not in known and f.name != INDEX:
                 f.unlink(missing_ok=True)
     return dropped
 
@@ -370,6 +383,8 @@ def store(book: Book, cache, chapter: Chapter, nb, seconds: float, probe: dict,
         cached = cache.cache_notebook_bundle(
             CacheBundleIn(nb, str(chapter.path), data={"execution_seconds": seconds}),
             check_validity=False, overwrite=True)
+        if probe.get("record"):  # the chapter record its kernel wrote
+            os.replace(probe["record"], book.records_dir / f"{chapter.hashkey}.json")
         os.replace(tmp, book.deps_dir / f"{chapter.hashkey}.json")
     if cached.hashkey != chapter.hashkey:
         raise RuntimeError(f"{chapter.path}: the executed notebook hashes as {cached.hashkey}, "
@@ -379,15 +394,17 @@ def store(book: Book, cache, chapter: Chapter, nb, seconds: float, probe: dict,
 # --------------------------------------------------------------------------
 # execution (worker processes; they never touch the cache)
 # --------------------------------------------------------------------------
-def execute(nb, cwd: str | None, timeout: int, allow_errors: bool, root: str) -> dict:
-    """Run the chapter's cells and the dependency probe in one kernel."""
+def execute(nb, cwd: str | None, timeout: int, allow_errors: bool, root: str, record: str) -> dict:
+    """Run the chapter's cells and the dependency probe in one kernel (the
+    probe writes the chapter record to ``record``)."""
     import tempfile
 
     import nbformat
     from jupyter_cache.executors.utils import single_nb_execution
 
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
-    nb.cells.append(nbformat.v4.new_code_cell(PROBE % {"root": root, "mark": MARK}))
+    Path(record).unlink(missing_ok=True)
+    nb.cells.append(nbformat.v4.new_code_cell(PROBE % {"root": root, "mark": MARK, "record": record}))
     with (tempfile.TemporaryDirectory() if cwd is None else contextlib.nullcontext(cwd)) as wd:
         result = single_nb_execution(nb, cwd=os.path.abspath(wd), timeout=timeout,
                                      allow_errors=allow_errors, meta_override=True)
@@ -399,6 +416,7 @@ def execute(nb, cwd: str | None, timeout: int, allow_errors: bool, root: str) ->
     if MARK not in text:
         return {"error": "the dependency probe printed nothing:\n" + text, "seconds": result.time}
     probe = json.loads(text.split(MARK, 1)[1].splitlines()[0])
+    probe["record"] = record if Path(record).is_file() else None
     return {"nb": nb, "seconds": result.time, "probe": probe}
 
 
@@ -436,13 +454,14 @@ def run(book: Book, cache, todo: list[Chapter], jobs: int, digests: Digests) -> 
     kernels_log.write_text("")  # this run's kernels only
     ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods()
                                       else "spawn")
+    book.records_dir.mkdir(parents=True, exist_ok=True)
     with cf.ProcessPoolExecutor(max_workers=max(1, min(jobs, len(todo))), mp_context=ctx,
                                 initializer=_worker_signals,
                                 initargs=(str(kernels_log),)) as pool:
         futures = {}
         for ch in order(todo, timings):
-            futures[pool.submit(execute, ch.nb, ch.cwd, ch.timeout, ch.allow_errors,
-                                str(book.root))] = ch
+            futures[pool.submit(execute, ch.nb, ch.cwd, ch.timeout, ch.allow_errors, str(book.root),
+                                str(book.records_dir / f".{ch.hashkey}.tmp"))] = ch
         try:
             for fut in cf.as_completed(futures):
                 ch = futures[fut]
@@ -519,6 +538,7 @@ def all_current(memo: Memo, digests: Digests) -> bool:
     if not book:
         return False
     deps_dir, executed = Path(book["deps_dir"]), Path(book["cache_dir"]) / "executed"
+    records = Path(book.get("records_dir", "-"))
     for path, hit in memo.old.get("files", {}).items():
         p = Path(path)
         if not p.is_file() or hashlib.sha256(p.read_bytes()).hexdigest() != hit["sha"]:
@@ -527,6 +547,7 @@ def all_current(memo: Memo, digests: Digests) -> bool:
             continue
         record = read_record(deps_dir, hit["hashkey"])
         if (record is None or not (executed / hit["hashkey"] / "base.ipynb").is_file()
+                or not (records / f"{hit['hashkey']}.json").is_file()
                 or is_current(record, digests) is not None):
             return False
     return len(memo.old.get("files", {})) == book.get("n_files", -1)
@@ -579,8 +600,12 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def save_memo(memo: Memo, book: Book) -> None:
+    """Keep the memo, and write the index of the chapter records: docname -> hashkey."""
     memo.fresh["book"] = {"cache_dir": str(book.cache_dir), "deps_dir": str(book.deps_dir),
-                          "n_files": len(memo.fresh["files"])}
+                          "records_dir": str(book.records_dir), "n_files": len(memo.fresh["files"])}
+    index = {Path(p).relative_to(book.srcdir).with_suffix("").as_posix(): hit["hashkey"]
+             for p, hit in memo.fresh["files"].items() if hit["hashkey"]}
+    _write_whole(book.records_dir / INDEX, (json.dumps(index, indent=1, sort_keys=True) + "\n").encode())
     memo.save()
 
 

@@ -1,58 +1,33 @@
-"""Sphinx extension: the results record, tables as CSV, provenance lines, the PDF in the site.
+"""Sphinx extension: the results record, the value role, tables as CSV, provenance lines.
 
-* **Results record** (``record.json`` in the HTML site, written on every HTML
-  build): every glued value the book prints (key, value, unit, the text as
-  printed, and where it appears: chapter, section, figure, table, and the
-  number a reader sees there, "Table 3.2" or "§3.1", with the explicit label
-  to link it by, if any; schema 2: record_reader's docstring), every
-  labelled table (its cells as shown), every figure (its provenance and the
-  curves it draws, when the chapter helper recorded them), the
-  ``python -m nav report --json`` results, the digests of ``data/`` and
-  ``nav/``, and ``order``: the chapters in reading order. Keys are sorted
-  and nothing in it depends on the clock, so two
-  builds of the same sources write the same bytes.
-
-  Where a value appears is read from the doctree: the glue roles and
-  directives of myst-nb are wrapped (``compat.wrap_paste``) so that the
-  nodes they paste carry the glue key. The values themselves come from the glue data of the executed
-  chapter, through ``record_reader`` (the same reader reads old revisions).
-
-* **CSV**: each table with a caption is written to
-  ``_tables/tab-<number>-<name>.csv`` (``tab-3-1-readings.csv`` is Table 3.1)
-  for scripts: the cell text as the page shows it in plain text (inline math
-  and the header's units without LaTeX, numbers ``m \\times 10^{e}`` as
-  ``me``, an ASCII minus), and beside each column of numbers a
-  ``(full precision)`` column with the unrounded values (output metadata
-  ``{"nav": {"values": [...]}}``, ``nav.book.tables.MystTable``). The caption
-  links it.
-
-* **Provenance**: a figure or table whose output carries a provenance dict
-  (``nav.book.trace``; output metadata ``{"nav": {"provenance": {...}}}`` or
-  ``{"provenance": {...}}``) gets a line under its caption naming the ``nav``
-  function and the ``data/`` files it read; in HTML these link into the
-  site's own source view (``_code/``, highlighted copies of ``nav/`` and
-  ``data/``), so the links work offline: a function at its ``def``, a data
-  file at the line of the first field read there (``data_lines``); the
-  source page highlights that line and links back to the referrers. The
-  provenance keys (``nav.book.trace``): ``function``, ``file``, ``line``,
-  ``functions``, ``shown_by``, ``data_files``, ``data_lines``, ``curves``;
-  ``calls`` (the profiled calls) was dropped by issue 22: the provenance is
-  declared (``C.run``'s function and the records read), not traced.
-
-* **The site around it** (the typeset PDF, the source view ``_code/``, the
-  page of ``make diff``): ``record_site.py``.
+* **The value role** ``{val}`key```: the text the chapter's kernel glued under ``key``
+  (``C.num``, ``C.text``; the chapter record, ``nav/book/record_schema.py``), parsed as MyST, in a
+  node that carries the key. A key the chapter did not glue is an error.
+* **Results record** (``record.json`` in the HTML site, schema: ``nav/book/record_schema.py``):
+  the chapter records merged with what only the doctree knows (where each value appears, the
+  tables' cells, the captions as printed, the numbers a reader sees), the ``nav report --json``
+  the Makefile made, the digests of ``data/`` and ``nav/``. Nothing of myst-nb is read or wrapped:
+  a figure or table is matched to its record by its label (the key of ``C.figure``/``C.table``).
+* **CSV**: each table with a caption is written to ``_tables/tab-<number>-<name>.csv``
+  (``tab-3-1-readings.csv`` is Table 3.1): the cell text as the page shows it in plain text (inline
+  math and units without LaTeX, ``m \\times 10^{e}`` as ``me``, an ASCII minus), and beside each
+  column of numbers a ``(full precision)`` column with the unrounded values the chapter record
+  keeps (``nav.book.tables.MystTable``). The caption links it.
+* **Provenance**: a figure or table whose record has a provenance (``nav.book.trace``: the
+  function given to ``C.run`` and the ``data/`` files its records were read from) gets a line
+  under its caption naming them; in HTML these link into the site's own source view (``_code/``),
+  a function at its ``def``, a data file at the line of the first field read (``data_lines``).
+* **The site around it** (the typeset PDF, ``_code/``, the page of ``make diff``):
+  ``record_site.py``.
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import hashlib
 import json
-import os
 import posixpath
 import re
-import subprocess
 import sys
 from pathlib import Path
 from typing import Any
@@ -60,9 +35,12 @@ from typing import Any
 from docutils import nodes
 from sphinx.application import Sphinx
 from sphinx.util import logging
+from docutils.statemachine import StringList
+from sphinx.util.docutils import SphinxDirective, SphinxRole
+
+from nav.book import record_schema as schema
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import compat  # noqa: E402  (the internals of myst-nb it reads)
 import record_reader  # noqa: E402
 import record_site  # noqa: E402
 from record_site import CODE_DIR  # noqa: E402
@@ -71,66 +49,67 @@ logger = logging.getLogger(__name__)
 
 RECORD_NAME = "record.json"
 TABLE_DIR = "_tables"
-SCHEMA = "em-3455-00-005/results-record/2"  # values: record_reader module docstring
+SCHEMA = schema.SCHEMA  # nav/book/record_schema.py
 
 
 # --------------------------------------------------------------------------
-# glue: tag what the roles and directives paste with the key
+# the chapter records (written by the kernels) and the value role
 # --------------------------------------------------------------------------
-def _split_key(text: str, with_format: bool) -> tuple[str, str]:
-    if with_format and ":" in text:
-        key, fmt = text.rsplit(":", 1)
-        return key, fmt
-    return text, ""
+_RECORDS: dict[Path, tuple[float, Any]] = {}
 
 
-def _remember_glue(document: nodes.document) -> None:
-    """Keep the chapter's glue data (values) in the environment, once per chapter."""
-    env = getattr(document.settings, "env", None)
-    if env is None:
-        return
-    glue = compat.glue_data(document)
-    if glue is not None:
-        entry = env.__dict__.setdefault("record_docs", {}).setdefault(env.docname, {})
-        if "values" not in entry:
-            entry["values"] = record_reader.values_from_glue(glue)
+def _json(path: Path) -> Any:
+    """The JSON of ``path``, read again only when the file changed (each process reads it once)."""
+    stamp = path.stat().st_mtime_ns
+    kept = _RECORDS.get(path)
+    if kept is None or kept[0] != stamp:
+        kept = _RECORDS[path] = (stamp, json.loads(path.read_text(encoding="utf-8")))
+    return kept[1]
 
 
-def _on_paste(document: nodes.document, text: str, with_format: bool, directive: bool, out: list) -> None:
-    """Tag what a glue role or directive pasted with its key (and format)."""
-    key, fmt = _split_key(text, with_format)
-    if "::" in key:
-        return
-    _remember_glue(document)
-    if not directive and any(not isinstance(n, nodes.Element) for n in out):
-        # inline Markdown pastes plain text nodes: carry the key on a wrapper
-        out[:] = [nodes.inline("", "", *out, classes=["pasted-md"])]
-    for node in out:
-        if isinstance(node, nodes.Element) and not isinstance(node, nodes.system_message):
-            node["record_glue"] = key
-            node["record_fmt"] = fmt
+def chapter_record(env: Any, docname: str) -> dict[str, Any]:
+    """What the kernel of chapter ``docname`` glued (``nav.book.record_schema``); empty if nothing."""
+    folder = Path(env.mystnb_config.execution_cache_path).resolve().parent / schema.RECORDS_DIR
+    try:
+        key = _json(folder / schema.INDEX).get(docname)
+        return _json(folder / f"{key}.json") if key else {}
+    except OSError as exc:
+        raise RuntimeError(f"{docname}: no chapter record ({exc}): book/_ext/preexec.py writes "
+                           "them before Sphinx starts; run make again") from None
 
 
-def _provenance_of(metadata: dict[str, Any]) -> dict[str, Any] | None:
-    nav = metadata.get("nav") if isinstance(metadata.get("nav"), dict) else {}
-    prov = nav.get("provenance") or metadata.get("provenance")
-    return prov if isinstance(prov, dict) and prov else None
+class ValueRole(SphinxRole):
+    """``{val}`key```: the text the chapter glued under ``key`` (``C.num``, ``C.text``), parsed as
+    MyST, in a node that carries the key (where the record says the value appears)."""
+
+    def run(self) -> tuple[list[nodes.Node], list[nodes.system_message]]:
+        entry = chapter_record(self.env, self.env.docname).get("values", {}).get(self.text)
+        if entry is None:
+            msg = self.inliner.reporter.error(
+                f"{{val}}`{self.text}`: the chapter glued no value under this key (C.num, C.text)",
+                line=self.lineno)
+            return [self.inliner.problematic(self.rawtext, self.rawtext, msg)], [msg]
+        children, messages = self.inliner.parse(entry["text"], self.lineno, self.inliner, self.inliner.parent)
+        node = nodes.inline("", "", *children)
+        node["record_glue"] = self.text
+        return [node], messages
 
 
-def _on_render(metadata: dict[str, Any], out: list) -> None:
-    """An output rendered by myst-nb: its image's alt text, provenance and full-precision values."""
-    prov = _provenance_of(metadata)
-    nav = metadata.get("nav") if isinstance(metadata.get("nav"), dict) else {}
-    alt = nav.get("alt")
-    for node in out:
-        if isinstance(node, nodes.Element):
-            if isinstance(alt, str) and alt:  # C.figure's description: the image's alt text
-                for image in node.findall(nodes.image):
-                    image.setdefault("alt", alt)
-            if prov:
-                node["record_provenance"] = json.dumps(prov, sort_keys=True)
-            if isinstance(nav.get("values"), list):
-                node["record_values"] = json.dumps(nav["values"])
+class ValueDirective(SphinxDirective):
+    """```{val} key```: the block form of ``{val}`` (a glued MyST text of several paragraphs)."""
+
+    required_arguments = 1
+
+    def run(self) -> list[nodes.Node]:
+        key = self.arguments[0]
+        entry = chapter_record(self.env, self.env.docname).get("values", {}).get(key)
+        if entry is None:
+            raise self.error(f"{{val}} {key}: the chapter glued no value under this key (C.num, C.text)")
+        node = nodes.container()
+        node["record_glue"] = key
+        self.state.nested_parse(StringList(entry["text"].splitlines(), self.get_source_info()[0]),
+                                self.content_offset, node)
+        return [node]
 
 
 # --------------------------------------------------------------------------
@@ -212,62 +191,46 @@ def table_cells(table: nodes.table) -> tuple[list[list[str]], list[list[str]]]:
     return header, body
 
 
-def _provenance_in(node: nodes.Element) -> dict[str, Any] | None:
-    for n in node.findall(nodes.Element):
-        if "record_provenance" in n.attributes:
-            return json.loads(n["record_provenance"])
-    return None
-
-
-def _attribute_up(node: nodes.Element, name: str) -> Any:
-    """The JSON attribute ``name`` of the node or its nearest ancestor that has it (None if none)."""
-    n: Any = node
-    while n is not None:
-        if isinstance(n, nodes.Element) and name in n.attributes:
-            return json.loads(n[name])
-        n = n.parent
-    return None
-
-
-def _provenance_up(node: nodes.Element) -> dict[str, Any] | None:
-    """The provenance of the output a table was rendered from (the table or an ancestor)."""
-    return _attribute_up(node, "record_provenance")
-
-
 def _on_doctree_read(app: Sphinx, doctree: nodes.document) -> None:
-    env = app.env
-    docs = env.__dict__.setdefault("record_docs", {})
-    entry = docs.setdefault(env.docname, {})
-    entry.setdefault("values", {})
+    """Where each value of the chapter record appears; the tables and figures with their
+    provenance (matched by label: the key of ``C.table`` and ``C.figure`` is the label)."""
+    env, doc = app.env, app.env.docname
+    rec = chapter_record(env, doc)
+    entry = env.__dict__.setdefault("record_docs", {}).setdefault(doc, {})
+    entry["values"] = rec.get("values", {})
     appears: dict[str, list[dict[str, Any]]] = {}
     for node in doctree.findall(nodes.Element):
-        key = node.get("record_glue")
-        if key is None or isinstance(node, nodes.figure):
-            continue
-        appears.setdefault(key, []).append(
-            {"chapter": env.docname, **_context(node), "text": _text(node)})
+        if node.get("record_glue") is not None:
+            appears.setdefault(node["record_glue"], []).append(
+                {"chapter": doc, **_context(node), "text": _text(node)})
     entry["appears"] = appears
-    tables = {}
+    shown = rec.get("tables", {})
+    tables, entry["table_values"] = {}, {}
     for i, table in enumerate(doctree.findall(nodes.table)):
         titles = [c for c in table.children if isinstance(c, nodes.title)]
         header, body = table_cells(table)
-        tables[_table_id(table, env.docname, i)] = {
-            "chapter": env.docname, "caption": _text(titles[0]) if titles else "",
-            "header": header, "rows": body, "provenance": _provenance_up(table),
-            **{k: v for k, v in _context(table).items() if k == "section"},
-        }
+        label = _table_id(table, doc, i)
+        made = shown.get(label, {})
+        tables[label] = {"chapter": doc, "caption": _text(titles[0]) if titles else "", "header": header,
+                         "rows": body, "provenance": made.get("provenance"), "section": _context(table)["section"]}
+        entry["table_values"][label] = made.get("values")
     entry["tables"] = tables
-    figures = {}
+    figures, made_figures = {}, rec.get("figures", {})
     for fig in doctree.findall(nodes.figure):
         label = _label(fig)
         if not label:
             continue
+        made = made_figures.get(label, {})
+        for image in fig.findall(nodes.image) if made.get("alt") else ():
+            image.setdefault("alt", made["alt"])  # C.figure's description: the image's alt text
         captions = [c for c in fig.children if isinstance(c, nodes.caption)]
-        figures[label] = {
-            "chapter": env.docname, "caption": _text(captions[0]) if captions else "",
-            "glue": fig.get("record_glue"), "provenance": _provenance_in(fig),
-        }
+        figures[label] = {"chapter": doc, "caption": _text(captions[0]) if captions else "",
+                          "glue": label if made else None, "provenance": made.get("provenance")}
     entry["figures"] = figures
+    for kind, key in [("figure", k) for k in made_figures if k not in figures] + [
+            ("table", k) for k in shown if k not in doctree.ids and f"equation-{k}" not in doctree.ids]:
+        logger.warning(f"C.{kind}({key!r}) is shown under no {kind} labelled {key!r} (:name: {key})",
+                       location=doc)
 
 
 def _on_purge_doc(app: Sphinx, env: Any, docname: str) -> None:
@@ -375,11 +338,6 @@ def csv_rows(header: list[list[str]], rows: list[list[str]],
     return head + body
 
 
-def _values_up(node: nodes.Element) -> list[list[float | None]] | None:
-    """The unrounded body of the table a node belongs to (``tables.MystTable``)."""
-    return _attribute_up(node, "record_values")
-
-
 def _write_csv(path: Path, rows: list[list[str]]) -> None:
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
@@ -428,17 +386,19 @@ def _on_doctree_resolved(app: Sphinx, doctree: nodes.document, docname: str) -> 
         return
     if html:
         _keep_captions(app, doctree, docname)
+    made = app.env.__dict__.get("record_docs", {}).get(docname, {})
     for i, table in enumerate(list(doctree.findall(nodes.table))):
         titles = [c for c in table.children if isinstance(c, nodes.title)]
         label = _table_id(table, docname, i)
         if html and titles:
             header, body = table_cells(table)
             name = csv_name(label, _table_number(app, docname, label))
-            _write_csv(Path(app.outdir) / TABLE_DIR / name, csv_rows(header, body, _values_up(table)))
+            _write_csv(Path(app.outdir) / TABLE_DIR / name,
+                       csv_rows(header, body, made.get("table_values", {}).get(label)))
             link = nodes.reference("", "CSV", refuri=_rel(docname, f"{TABLE_DIR}/{name}"),
                                    classes=["record-csv"], internal=True)
             titles[0] += [nodes.Text(" "), link]
-        prov = _provenance_up(table)
+        prov = made.get("tables", {}).get(label, {}).get("provenance")
         if prov:
             parent, at = table.parent, table.parent.index(table) + 1
             line = [_provenance_line(app, docname, prov, html)]
@@ -447,7 +407,7 @@ def _on_doctree_resolved(app: Sphinx, doctree: nodes.document, docname: str) -> 
                         nodes.raw("", r"\end{samepage}", format="latex")]
             parent[at:at] = line
     for fig in doctree.findall(nodes.figure):
-        prov = _provenance_in(fig)
+        prov = made.get("figures", {}).get(_label(fig) or "", {}).get("provenance")
         if prov:
             fig += nodes.legend("", _provenance_line(app, docname, prov, html))
 
@@ -456,35 +416,18 @@ def _root(app: Sphinx) -> Path:
     return Path(app.srcdir).resolve().parent
 
 
-def _data_dir(app: Sphinx) -> Path:
-    return Path(os.environ.get("NAV_DATA_DIR") or _root(app) / "data")
+REPORT = "nav-report.json"
+"""Beside the HTML output: ``python -m nav report --json``, made by the Makefile."""
 
 
-def _nav_report(app: Sphinx, digests: dict[str, dict[str, str]]) -> Any:
-    """``python -m nav report --json``, run again only when nav/, data/, the lock
-    or the interpreter changed (the result kept beside the output, by the
-    record's ``digests`` of nav/ and data/)."""
-    root, data = _root(app), _data_dir(app)
-    h = hashlib.sha256(f"{data.resolve()}\0".encode())
-    h.update(json.dumps(digests, sort_keys=True).encode())
-    extra = [] if data.resolve() == (root / "data").resolve() else sorted(data.rglob("*"))  # NAV_DATA_DIR
-    h.update(record_reader.environment_digest(root).encode())
-    for p in extra:
-        if p.is_file() and "__pycache__" not in p.parts:
-            h.update(p.as_posix().encode() + b"\0" + hashlib.sha256(p.read_bytes()).digest())
-    cache = Path(app.outdir).parent / ".nav-report.json"
+def _nav_report(app: Sphinx) -> Any:
+    """The ``nav report --json`` the Makefile wrote beside the output (``REPORT``)."""
+    path = Path(app.outdir).parent / REPORT
     try:
-        kept = json.loads(cache.read_text(encoding="utf-8"))
-        if kept.get("key") == h.hexdigest():
-            return record_reader.normalize_report(kept["report"], root)
-    except (OSError, ValueError, KeyError):
-        pass
-    env = {**os.environ, "PYTHONPATH": str(root)}
-    out = subprocess.run([sys.executable, "-m", "nav", "report", "--json", "--data", str(data)],
-                         cwd=root, env=env, capture_output=True, text=True, check=True)
-    report = json.loads(out.stdout)
-    cache.write_text(json.dumps({"key": h.hexdigest(), "report": report}), encoding="utf-8")
-    return record_reader.normalize_report(report, root)
+        report = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise RuntimeError(f"{path}: no nav report ({exc}); the Makefile writes it: run make html") from None
+    return record_reader.normalize_report(report, _root(app))
 
 
 def book_order(env: Any, root_doc: str) -> list[str]:
@@ -567,7 +510,7 @@ def build_record(app: Sphinx) -> dict[str, Any]:
                        "csv": f"{TABLE_DIR}/{csv_name(k, _table_number(app, v['chapter'], k))}"}
                    for k, v in tables.items()},
         "figures": figures,
-        "report": _nav_report(app, digests),
+        "report": _nav_report(app),
     }
 
 
@@ -587,8 +530,8 @@ def _on_build_finished(app: Sphinx, exception: Exception | None) -> None:
 
 
 def setup(app: Sphinx) -> dict[str, Any]:
-    compat.wrap_paste(_on_paste)
-    compat.wrap_render(_on_render)
+    app.add_role("val", ValueRole())
+    app.add_directive("val", ValueDirective)
     app.connect("doctree-read", _on_doctree_read)
     app.connect("env-purge-doc", _on_purge_doc)
     app.connect("env-merge-info", _on_merge_info)

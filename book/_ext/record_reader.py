@@ -1,129 +1,19 @@
-"""Reader of the glued values of executed chapters, and source digests.
+"""Digests of the sources, and the ``nav report`` of a record, for the build and the diff tools.
 
-One reader serves the current build (``record.py`` feeds it the glue data of
-each chapter as myst-nb rendered it) and old revisions built before the
-results record existed (``tools/diff.py`` feeds it the ``*.glue.json`` files
-myst-nb writes beside the executed notebooks, or the notebooks themselves).
-
-A glued output carries ``{"nav": {"key", "value", "si_unit", "unit", "text"}}``
-in its metadata when it was glued through the chapter helper
-(``nav.book.chapter``). A value entry of the record (schema 2) is then
-
-* ``value``: the number in SI (``None`` for a text), ``si_unit``: its SI unit
-  ("rad", "s", "m/s²"; "1" for a ratio; "" when the chapter gave no unit);
-* ``text``: what the page prints (MyST: a power of ten is a ``{math}`` role),
-  ``unit``: the display unit it is printed in ("deg", "µrad", "h", "%");
-* ``si``: whether ``value`` is a number in SI (false for texts).
-
-A record of schema 1 has no ``si_unit`` (its ``unit`` and ``text`` mean the
-same). Otherwise the value is read from the output's ``text/plain`` (the repr
-of the glued object, or the plain text of a Markdown number), and its units
-are unknown (``None``).
+Shared by ``record.py`` (the results record), ``record_site.py`` and ``tools/`` (records of
+other revisions). The schema of the record: ``nav/book/record_schema.py``.
 
 No Sphinx import: this module runs under any revision's environment.
 """
 
 from __future__ import annotations
 
-import ast
 import hashlib
-import json
-import math
 import re
 from pathlib import Path
 from typing import Any, Iterable
 
 import book_sources  # beside this file: the one definition of the sources (mk/sources.mk)
-
-def _number(text: str) -> Any:
-    """The value of a ``text/plain`` repr: a number, bool or string; else the text."""
-    text = text.strip()
-    for prefix in ("np.float64(", "np.float32(", "np.int64(", "np.int32(", "np.bool_("):
-        if text.startswith(prefix) and text.endswith(")"):
-            text = text[len(prefix):-1]
-    try:
-        value = ast.literal_eval(text)
-    except (SyntaxError, ValueError):
-        return text
-    if isinstance(value, (bool, int, float, str)):
-        return value
-    return text
-
-
-def _json_number(value: Any) -> Any:
-    if isinstance(value, float) and not math.isfinite(value):
-        return repr(value)
-    return value
-
-
-def glued_value(name: str, output: dict[str, Any]) -> dict[str, Any] | None:
-    """One record entry from one glued output; ``None`` for figures and other non-values."""
-    data = output.get("data", {})
-    meta = (output.get("metadata") or {}).get("nav")
-    if isinstance(meta, dict) and "value" in meta:
-        value = meta["value"]
-        number = isinstance(value, (int, float)) and not isinstance(value, bool)
-        return {
-            "key": str(meta.get("key", name)),
-            "value": _json_number(value),
-            "si_unit": meta.get("si_unit") if number else None,
-            "unit": meta.get("unit"),
-            "text": meta.get("text"),
-            "si": number,
-        }
-    if any(m.startswith("image/") for m in data):
-        return None
-    plain = data.get("text/plain")
-    if plain is None:
-        return None
-    if isinstance(plain, list):
-        plain = "".join(plain)
-    value = _number(plain)
-    if isinstance(value, str):
-        # text glued as text (a name, a sentence): recorded, compared as text
-        value = value.strip("'")
-    return {"key": name, "value": _json_number(value), "si_unit": None, "unit": None, "text": None,
-            "si": False}
-
-
-def values_from_glue(glue: dict[str, dict[str, Any]]) -> dict[str, dict[str, Any]]:
-    """``{key: entry}`` for the glue data of one chapter (myst-nb's ``glue_data``)."""
-    out = {}
-    for name in sorted(glue):
-        entry = glued_value(name, glue[name])
-        if entry is not None:
-            out[name] = entry
-    return out
-
-
-def glue_from_notebook(nb: dict[str, Any]) -> dict[str, dict[str, Any]]:
-    """The glued outputs of an executed notebook (``scrapbook`` metadata), by name."""
-    glue = {}
-    for cell in nb.get("cells", []):
-        for output in cell.get("outputs", []):
-            name = ((output.get("metadata") or {}).get("scrapbook") or {}).get("name")
-            if name:
-                prefix = output["metadata"]["scrapbook"].get("mime_prefix", "")
-                data = {k[len(prefix):] if prefix and k.startswith(prefix) else k: v
-                        for k, v in output.get("data", {}).items()}
-                glue[name] = {**output, "data": data}
-    return glue
-
-
-def values_from_executed(folder: Path) -> dict[str, dict[str, dict[str, Any]]]:
-    """``{chapter: {key: entry}}`` from an executed-notebook folder (``jupyter_execute``)."""
-    chapters: dict[str, dict[str, dict[str, Any]]] = {}
-    for path in sorted(folder.rglob("*.ipynb")):
-        doc = path.relative_to(folder).with_suffix("").as_posix()
-        glue_json = path.with_name(path.stem + ".glue.json")
-        if glue_json.is_file():
-            glue = json.loads(glue_json.read_text(encoding="utf-8"))
-        else:
-            glue = glue_from_notebook(json.loads(path.read_text(encoding="utf-8")))
-        values = values_from_glue(glue)
-        if values:
-            chapters[doc] = values
-    return chapters
 
 
 def normalize_report(report: dict[str, Any], root: Path) -> dict[str, Any]:

@@ -9,11 +9,11 @@ lazily what the chapter uses: ``C.A`` the assumptions (``nav.data.load``),
 figures and tables reach the page through it, in one glue style:
 
 * ``C.num(key, value, unit="", digits=4)``: ``value`` in SI, printed in
-  ``unit`` by ``nav.book.fmt.number``; in prose ``{glue:md}`key:myst```;
-* ``C.text(key, text)``: a MyST text, pasted the same way (``C.nums``, ``C.texts``
+  ``unit`` by ``nav.book.fmt.number``; in prose ``{val}`key```;
+* ``C.text(key, text)``: a MyST text, shown the same way (``C.nums``, ``C.texts``
   take a mapping key -> value);
 * ``C.figure(key, builder, *args, alt=..., **kw)``: a matplotlib Figure glued as
-  ``key`` (``{glue:figure}`` directive), ``alt`` its required description;
+  ``key`` (``{glue:figure} key`` directive, ``:name: key``), ``alt`` its required description;
 * ``C.table(key, builder, *args, **kw)``: a table displayed in place;
 * ``C.run(function, *args, **kw)``: ``function(*args, **kw)``, computed under
   the call tracer (``nav.book.trace``). A result computed this way and later
@@ -25,12 +25,14 @@ figures and tables reach the page through it, in one glue style:
   from ``C.R`` names ``nav.report.horizon_results``). ``C.R`` is computed
   this way; so are the fields of a dataclass result (``curves.position_m``).
 
-Every glued or displayed output carries, besides myst-nb's ``scrapbook``
-metadata, ``{"nav": {...}}``: for numbers and texts ``key, value (SI float or
-None), si_unit`` (its SI unit, ``nav.book.fmt.si_unit``), ``unit`` (the display
-unit it is printed in) and ``text`` (the printed text, MyST); for figures and tables ``key, kind,
-provenance`` where provenance is the dict of ``nav.book.trace.run``; a
-table's also ``values``, its body before rounding (``tables.MystTable``).
+What the chapter glues is kept in ``RECORD``, the chapter record
+(``nav.book.record_schema``): numbers and texts with their SI value, SI unit,
+display unit and printed text; figures with their description and
+provenance; tables with their provenance and unrounded body. The last cell
+that runs in the kernel (``book/_ext/preexec.py``'s probe) writes it
+(``chapter_record``); the prose shows a value with the book's own role,
+``{val}`key```, which reads it (``book/_ext/record.py``). Only a figure's
+image passes through myst-nb (``{glue:figure} key``, its ``:name:`` the key).
 
 ``files_read()`` lists the data files whose records the chapter has read a
 field of (``nav.data.lineage.session``), relative to the parent
@@ -47,10 +49,18 @@ from typing import Any, Callable, Mapping
 
 from nav.data import lineage
 
-from . import fmt, style, trace
+from . import fmt, record_schema, style, trace
 
 GLUE_PREFIX = "application/papermill.record/"
 """myst-nb's mime prefix of glued (not displayed) outputs (``myst_nb.glue``)."""
+
+RECORD = record_schema.ChapterRecord()
+"""What this kernel's chapter glued (module docstring)."""
+
+
+def chapter_record() -> dict[str, Any]:
+    """The chapter record of this kernel, as JSON (``nav.book.record_schema``)."""
+    return RECORD.as_json()
 
 def files_read() -> list[str]:
     """Data files whose records had a field read in this kernel, relative to
@@ -63,13 +73,12 @@ def default_data_dir() -> Path:
     return Path(os.environ.get("NAV_DATA_DIR", Path.cwd().parent / "data"))
 
 
-def _publish(data: dict[str, Any], key: str, nav_meta: dict[str, Any], glued: bool) -> None:
-    """Display a mime bundle as ``myst_nb.glue`` does, with ``nav`` metadata."""
+def _glue(data: dict[str, Any], key: str) -> None:
+    """Glue a mime bundle under ``key`` as ``myst_nb.glue`` does (``scrapbook`` metadata)."""
     from IPython.display import display
 
-    prefix = GLUE_PREFIX if glued else ""
-    metadata = {"scrapbook": {"name": key, "mime_prefix": prefix}, "nav": nav_meta}
-    display({prefix + k: v for k, v in data.items()}, raw=True, metadata=metadata)
+    metadata = {"scrapbook": {"name": key, "mime_prefix": GLUE_PREFIX}}
+    display({GLUE_PREFIX + k: v for k, v in data.items()}, raw=True, metadata=metadata)
 
 
 class Chapter:
@@ -118,17 +127,12 @@ class Chapter:
         """Glue ``value`` (SI) printed in ``unit`` (nothing is returned, so that a
         call ending a cell displays nothing)."""
         shown = None if value is None else fmt.to_unit(value, unit) if not _is_int(value) or unit else value
-        text = fmt.number(shown, digits)
-        si = None if value is None else float(value)
-        _publish({"text/markdown": text, "text/plain": text}, key,
-                 {"key": key, "value": si, "si_unit": fmt.si_unit(unit), "unit": unit, "text": text},
-                 glued=True)
+        RECORD.value(key, None if value is None else float(value), fmt.si_unit(unit), unit,
+                     fmt.number(shown, digits))
 
     def text(self, key: str, text: str) -> None:
         """Glue a MyST text (a name, a label) under ``key``."""
-        text = str(text)
-        _publish({"text/markdown": text, "text/plain": text}, key,
-                 {"key": key, "value": None, "unit": "", "text": text}, glued=True)
+        RECORD.value(key, None, None, "", str(text))
 
     def texts(self, texts: Mapping[str, str]) -> None:
         """``text(key, text)`` for each key -> text."""
@@ -196,19 +200,19 @@ class Chapter:
         style.apply()
         fig, prov = trace.run(builder, *args, **kw)
         prov = trace.merge(prov, self._inputs(args, kw))
-        _publish(style.render(fig), key, {"key": key, "kind": "figure", "alt": alt, "provenance": prov}, glued=True)
+        _glue(style.render(fig), key)
+        RECORD.figure(key, alt, prov)
 
     def table(self, key: str, builder: Callable[..., Any], *args: Any, **kw: Any) -> None:
         """Build a table with ``builder(*args, **kw)`` and display it here."""
         from IPython.core.formatters import format_display_data
+        from IPython.display import display
 
         tab, prov = trace.run(builder, *args, **kw)
         prov = trace.merge(prov, self._inputs(args, kw))
         data, _ = format_display_data(tab)
-        meta = {"key": key, "kind": "table", "provenance": prov}
-        if getattr(tab, "values", None) is not None:
-            meta["values"] = tab.values  # the unrounded cells, for the table's CSV
-        _publish(data, key, meta, glued=False)
+        display(data, raw=True)
+        RECORD.table(key, prov, getattr(tab, "values", None))  # the unrounded cells, for the CSV
 
 
 def _parts(value: Any) -> list[Any]:
