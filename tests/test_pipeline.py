@@ -344,7 +344,7 @@ def test_a_value_the_chapter_did_not_glue_is_an_error(project: Path, first_build
 def test_the_chapter_record_is_the_kernels(project: Path, first_build) -> None:
     """The record of uses_nav (written by its kernel's last cell) carries the value in SI and as
     printed; the index names it; plain.md, which glued nothing, has an empty record."""
-    folder = project / "_build" / "stage" / "_build" / ".chapter_records"
+    folder = project / "_build" / "stage" / ".chapter_records"
     index = json.loads((folder / "index.json").read_text())
     assert set(index) == NOTEBOOKS
     entry = json.loads((folder / f"{index['uses_nav']}.json").read_text())["values"]["horizon"]

@@ -70,6 +70,8 @@ def _json(path: Path) -> Any:
 def chapter_record(env: Any, docname: str) -> dict[str, Any]:
     """What the kernel of chapter ``docname`` glued (``nav.book.record_schema``); empty if nothing."""
     folder = Path(env.mystnb_config.execution_cache_path).resolve().parent / schema.RECORDS_DIR
+    if not (folder / schema.INDEX).is_file():
+        return {}  # nothing executed by preexec.py: a chapter is then not in the cache (cache_only)
     try:
         key = _json(folder / schema.INDEX).get(docname)
         return _json(folder / f"{key}.json") if key else {}

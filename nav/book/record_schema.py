@@ -4,7 +4,7 @@ and the tools that compare it.
 **The chapter record** (``CHAPTER_SCHEMA``) is written by the kernel that executed the chapter:
 ``nav.book.chapter`` fills ``RECORD`` as the chapter calls ``C.num``, ``C.text``, ``C.figure`` and
 ``C.table``, and the last cell that runs (the dependency probe of ``book/_ext/preexec.py``) writes
-it to ``<stage>/_build/.chapter_records/<cache key>.json`` beside the dependency record;
+it to ``_build/stage/.chapter_records/<cache key>.json`` beside the dependency record;
 ``index.json`` there names the current one of each chapter. Nothing of it passes through myst-nb.
 
 * ``values``: key -> value entry: ``value`` the number in SI (``None`` for a text; a non-finite
