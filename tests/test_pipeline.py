@@ -323,22 +323,26 @@ def test_broken_cell_fails_the_pdf_build(broken: Path) -> None:
     assert not (broken / "_build" / "pdf" / "em-3455-00-005.pdf").exists()
 
 
-def test_a_value_the_chapter_did_not_glue_is_an_error(project: Path, first_build) -> None:
-    """``{val}`key``` reads the chapter record its kernel wrote: a key no ``C.num`` gave fails the
-    build with a line naming the key, and the last good site stays."""
-    chapter = project / "book" / "uses_nav.md"
+def failed_build_with(project: Path, chapter: Path, extra: str) -> str:
+    """``make html`` with ``extra`` appended to ``chapter`` (restored after): it must fail; its output."""
     good = chapter.read_text()
-    chapter.write_text(good + "\nAnd {val}`never_glued` more.\n")
+    chapter.write_text(good + extra)
     bump(chapter)
     try:
         result = make(project, "html")
-        output = result.stdout + result.stderr
         assert result.returncode != 0
-        assert "never_glued" in output and "glued no value" in output, output[-3000:]
-        assert "never_glued" not in (project / "_build" / "html" / "uses_nav.html").read_text()
+        return result.stdout + result.stderr
     finally:
         chapter.write_text(good)
         bump(chapter)
+
+
+def test_a_value_the_chapter_did_not_glue_is_an_error(project: Path, first_build) -> None:
+    """``{val}`key``` reads the chapter record its kernel wrote: a key no ``C.num`` gave fails the
+    build with a line naming the key, and the last good site stays."""
+    output = failed_build_with(project, project / "book" / "uses_nav.md", "\nAnd {val}`never_glued` more.\n")
+    assert "never_glued" in output and "glued no value" in output, output[-3000:]
+    assert "never_glued" not in (project / "_build" / "html" / "uses_nav.html").read_text()
 
 
 def test_the_chapter_record_is_the_kernels(project: Path, first_build) -> None:
@@ -356,18 +360,8 @@ def test_the_chapter_record_is_the_kernels(project: Path, first_build) -> None:
 
 
 def test_unresolved_reference_is_an_error(project: Path, first_build) -> None:
-    chapter = project / "book" / "plain.md"
-    good = chapter.read_text()
-    chapter.write_text(good + "\nSee {numref}`fig-does-not-exist`.\n")
-    bump(chapter)
-    try:
-        result = make(project, "html")
-        output = result.stdout + result.stderr
-        assert result.returncode != 0
-        assert "fig-does-not-exist" in output, output[-3000:]
-    finally:
-        chapter.write_text(good)
-        bump(chapter)
+    output = failed_build_with(project, project / "book" / "plain.md", "\nSee {numref}`fig-does-not-exist`.\n")
+    assert "fig-does-not-exist" in output, output[-3000:]
 
 
 # --- the PDF in the site ------------------------------------------------------
