@@ -169,45 +169,6 @@ class HorizonResults:
     vrw_effect: vrw.VrwEffect
     """The horizon 1-sigma with that velocity random walk added to the memo's q1."""
 
-    def attitude_sigma_rad(self) -> dict[str, float]:
-        """Attitude 1-sigma (rad) per gyro key."""
-        return {k: r.sigma_rad for k, r in self.attitude.items()}
-
-    def attitude_spread(self) -> float:
-        """Largest over smallest attitude 1-sigma among the gyros (1 for one gyro)."""
-        v = self.attitude_sigma_rad().values()
-        return max(v) / min(v)
-
-    def steady_state_sigma_rad(self) -> dict[str, float]:
-        """Per gyro key, sqrt(p11(0)) of the filter steady state (rad)."""
-        return {k: math.sqrt(g.p11_rad2) for k, g in self.gyros.items()}
-
-    def printed_q2_rel_diff(self) -> dict[str, float]:
-        """Per gyro key with a printed q2: |q2 / printed q2 - 1|."""
-        return {k: abs(g.q2_rad2_per_s3 / g.memo_q2_rad2_per_s3 - 1.0)
-                for k, g in self.gyros.items() if g.memo_q2_rad2_per_s3}
-
-    def memo_procedure_velocity_rel_diff(self) -> float:
-        """Largest |memo procedure / exact - 1| of the per-axis velocity 1-sigma."""
-        return max(abs(m / w - 1) for m, w in zip(self.memo_procedure.velocity_m_per_s, self.with_imu.velocity_m_per_s))
-
-    def printed_accel_q2_rel_diff(self) -> float:
-        """|accel q2 / printed q2 - 1|."""
-        a = self.accelerometer
-        return abs(a.q2_m2_per_s5 / a.memo_q2_m2_per_s5 - 1.0)
-
-    def attitude_share(self, *terms: str) -> dict[str, float]:
-        """Per gyro key, the summed share of the given terms of eq. (1.1)."""
-        return {k: sum(r.shares[t] for t in terms) for k, r in self.attitude.items()}
-
-    def position_share(self, *terms: str) -> tuple[float, float, float]:
-        """Per memo-frame axis, the summed share of the given budget terms in the position variance."""
-        return tuple(sum(self.position_shares[t][i] for t in terms) for i in range(3))  # type: ignore[return-value]
-
-    def velocity_share(self, *terms: str) -> tuple[float, float, float]:
-        """Per memo-frame axis, the summed share of the given budget terms in the velocity variance."""
-        return tuple(sum(self.velocity_shares[t][i] for t in terms) for i in range(3))  # type: ignore[return-value]
-
     def to_json(self) -> dict[str, Any]:
         """Keys: memo, data_dir, horizon {t_s, t_h}, parameters {star_tracker,
         gyros, accelerometer}, attitude, translation {with_imu, perfect_imu,
@@ -237,6 +198,70 @@ class HorizonResults:
                 "position_m": dict(zip(AXES, map(float, self.vrw_effect.position_with_vrw_m))),
                 "velocity_m_per_s": dict(zip(AXES, map(float, self.vrw_effect.velocity_with_vrw_m_per_s)))},
         }
+
+
+def attitude_sigma_rad(results: HorizonResults) -> dict[str, float]:
+    """Attitude 1-sigma (rad) per gyro key, eq. (1.1) at the results' time."""
+    return {k: r.sigma_rad for k, r in results.attitude.items()}
+
+
+def attitude_spread(results: HorizonResults) -> float:
+    """Largest over smallest attitude 1-sigma among the gyros (dimensionless; 1 for one gyro)."""
+    v = attitude_sigma_rad(results).values()
+    return max(v) / min(v)
+
+
+def steady_state_sigma_rad(results: HorizonResults) -> dict[str, float]:
+    """Per gyro key, sqrt(p11(0)) of the filter steady state, eq. (1.3) (rad)."""
+    return {k: math.sqrt(g.p11_rad2) for k, g in results.gyros.items()}
+
+
+def printed_q2_rel_diff(results: HorizonResults) -> dict[str, float]:
+    """Per gyro key with a printed q2: |q2 / printed q2 - 1| (dimensionless)."""
+    return {k: abs(g.q2_rad2_per_s3 / g.memo_q2_rad2_per_s3 - 1.0)
+            for k, g in results.gyros.items() if g.memo_q2_rad2_per_s3}
+
+
+def memo_procedure_velocity_rel_diff(results: HorizonResults) -> float:
+    """Largest |memo procedure / exact - 1| of the per-axis velocity 1-sigma (section 3.2; dimensionless)."""
+    return max(abs(m / w - 1) for m, w in zip(results.memo_procedure.velocity_m_per_s,
+                                               results.with_imu.velocity_m_per_s))
+
+
+def memo_procedure_position_rel_diff_max(results: HorizonResults) -> float:
+    """Largest |memo procedure / exact - 1| of the per-axis position 1-sigma (section 3.2; dimensionless)."""
+    return max(map(abs, results.memo_procedure_position_rel_diff))
+
+
+def printed_accel_q2_rel_diff(results: HorizonResults) -> float:
+    """|accel q2 / printed q2 - 1| (dimensionless)."""
+    a = results.accelerometer
+    return abs(a.q2_m2_per_s5 / a.memo_q2_m2_per_s5 - 1.0)
+
+
+def attitude_share(results: HorizonResults, *terms: str) -> dict[str, float]:
+    """Per gyro key, the summed share of the given terms of eq. (1.1) in the attitude variance."""
+    return {k: sum(r.shares[t] for t in terms) for k, r in results.attitude.items()}
+
+
+def position_share(results: HorizonResults, *terms: str) -> tuple[float, float, float]:
+    """Per memo-frame axis, the summed share of the given budget terms in the position variance (eq. 1.6)."""
+    return tuple(sum(results.position_shares[t][i] for t in terms) for i in range(3))  # type: ignore[return-value]
+
+
+def velocity_share(results: HorizonResults, *terms: str) -> tuple[float, float, float]:
+    """Per memo-frame axis, the summed share of the given budget terms in the velocity variance (c22)."""
+    return tuple(sum(results.velocity_shares[t][i] for t in terms) for i in range(3))  # type: ignore[return-value]
+
+
+def imu_position_ratio(results: HorizonResults) -> float:
+    """RSS position 1-sigma with the IMU errors over that of a perfect IMU (Figures 3.3, 3.4; dimensionless)."""
+    return results.with_imu.position_rss_m / results.perfect_imu.position_rss_m
+
+
+def largest_axis_position_m(summary: TranslationSummary) -> float:
+    """The largest per-axis (memo frame) position 1-sigma of ``summary`` (m)."""
+    return max(summary.position_m)
 
 
 def _gyro(g: Any, st: Any, t: float) -> tuple[GyroParameters, AttitudeResult]:

@@ -217,14 +217,14 @@ def test_errata_glue_publishes_every_key_the_errata_prose_uses(published):
     from pathlib import Path
 
     from nav.approach import entry_interface, refuted_claims
-    from nav.memo import memo_specs
+    from nav.memo import errata, memo_specs
     from nav.data import scenario_data
     from nav.book import errata_glue
 
     root = Path(__file__).resolve().parents[1]
     C = chapter.Chapter(root / "data")
-    errata_glue.publish(C, refuted_claims.refuted_claims(entry_interface.entry_results(
-        C.A, scenario_data.load(root / "data"))), memo_specs.data_changes(C.A))
+    errata_glue.publish(C, errata.registry(memo_specs.memo_assumptions(C.A)), refuted_claims.refuted_claims(
+        entry_interface.entry_results(C.A, scenario_data.load(root / "data"))), memo_specs.data_changes(C.A))
     glued = [m["nav"]["key"] for _, m in published]
     prose = set(re.findall(r"\{glue:md\}`([^:`]+)", (root / "book" / "ch6_errata.md").read_text(encoding="utf-8")))
     cell = {"imp_worst_pct", "imp_worst_row", "imp_memo_att_pct", "imp_memo_pos_pct"}  # glued in the chapter's cell

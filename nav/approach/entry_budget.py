@@ -113,6 +113,12 @@ class CoastBudget:
         return self.terms[name] ** 2 / sum(s * s for s in self.terms.values())
 
 
+def coast_budget_shares(budget: CoastBudget) -> dict[str, float]:
+    """Each term's share of the total gamma_EI variance of ``budget`` (``CoastBudget.share``;
+    dimensionless), in its order ("P and IMU" first)."""
+    return {name: budget.share(name) for name in budget.terms}
+
+
 def coast_budget(coast: Coast, lead_s: float, half_width: float, sigma_dv: float,
                  accels: dict[str, float]) -> CoastBudget:
     """``CoastBudget`` of ``coast`` (its reading of P): the full switch-on case, the

@@ -257,20 +257,9 @@ class EntryResults:
         return entry.CorridorComparison(case.gamma_interface_sigma if interface else case.gamma_sigma,
                                         self.corridor_width_rad)
 
-    def corridor_json(self) -> dict[str, float]:
-        """Width (full, nominal +/- width/2) and 3-sigma ratios. ``three_sigma_over_width_full``
-        (kept) is the full case (A, gravity) over the full width; the approach-navigation
-        part under the gravity-model coast (B) is a delivery dispersion of the true state."""
-        full, nav = self.integrate_gravity["full"], self.integrate_gravity["approach_nav_only"]
-        return {"width_rad": self.corridor_width_rad, "width_deg": math.degrees(self.corridor_width_rad),
-                "three_sigma_over_width_full": self.corridor(full).ratio,
-                "three_sigma_full_case_over_full_width": self.corridor(full).ratio,
-                "three_sigma_full_case_over_half_width": self.corridor(full).half_width_ratio,
-                "three_sigma_full_case_interface_over_half_width": self.corridor(full, True).half_width_ratio,
-                "delivery_three_sigma_approach_nav_over_half_width": self.corridor(nav).half_width_ratio,
-                "delivery_three_sigma_approach_nav_interface_over_half_width":
-                    self.corridor(nav, True).half_width_ratio,
-                "three_sigma_gamma_interface_over_half_width": self.figures_of_merit()}
+    def corridor_json(self) -> dict[str, Any]:
+        """``corridor_ratios`` (the ``corridor`` key of the JSON)."""
+        return corridor_ratios(self)
 
     def all_cases(self) -> dict[str, EntryCase]:
         """Every case, keyed "<mechanization>/<model>/<case>"."""
@@ -281,8 +270,31 @@ class EntryResults:
         return {f"{g}/{k}": c for g, d in groups.items() for k, c in d.items()}
 
     def figures_of_merit(self) -> dict[str, float]:
-        """The corridor figure of merit per case: 3-sigma gamma_EI / corridor half-width."""
-        return {k: self.corridor(c, True).half_width_ratio for k, c in self.all_cases().items()}
+        """``figures_of_merit`` of these results."""
+        return figures_of_merit(self)
+
+
+def figures_of_merit(results: EntryResults) -> dict[str, float]:
+    """The corridor figure of merit per case ("<mechanization>/<model>/<case>"):
+    3-sigma gamma_EI at the interface radius / corridor half-width (dimensionless)."""
+    return {k: results.corridor(c, True).half_width_ratio for k, c in results.all_cases().items()}
+
+
+def corridor_ratios(results: EntryResults) -> dict[str, Any]:
+    """Corridor width (rad, deg; the corridor is the nominal gamma_EI +/- width/2) and the
+    3-sigma ratios to it (dimensionless). ``three_sigma_over_width_full`` (kept) is the full
+    case (A, gravity) over the full width; the approach-navigation part under the
+    gravity-model coast (B) is a delivery dispersion of the true state."""
+    full, nav = results.integrate_gravity["full"], results.integrate_gravity["approach_nav_only"]
+    ratio = lambda case, interface=False: results.corridor(case, interface).half_width_ratio  # noqa: E731
+    return {"width_rad": results.corridor_width_rad, "width_deg": math.degrees(results.corridor_width_rad),
+            "three_sigma_over_width_full": results.corridor(full).ratio,
+            "three_sigma_full_case_over_full_width": results.corridor(full).ratio,
+            "three_sigma_full_case_over_half_width": ratio(full),
+            "three_sigma_full_case_interface_over_half_width": ratio(full, True),
+            "delivery_three_sigma_approach_nav_over_half_width": ratio(nav),
+            "delivery_three_sigma_approach_nav_interface_over_half_width": ratio(nav, True),
+            "three_sigma_gamma_interface_over_half_width": figures_of_merit(results)}
 
 
 def trajectory_summary(coast: Coast, phys: Physics) -> dict[str, float]:

@@ -282,17 +282,32 @@ class ReadingSummary:
         return self.sdv_ratio <= SDV_SMALL
 
 
+@dataclass(frozen=True)
+class SwitchOnSetter:
+    """The gamma_EI variance of the gravity-model coast's (switch-on) full case: the IMU
+    part's share (dimensionless) and whether it sets the total (at least :data:`SETTER_SHARE`)."""
+
+    imu_share: float
+    imu_sets: bool
+
+
+def switch_on_setter(results: EntryResults) -> SwitchOnSetter:
+    """``SwitchOnSetter`` of the entry results: (sigma_IMU-only / sigma_full)^2 of gamma_EI."""
+    b = results.switch_on
+    share = (b["imu_only"].gamma_interface_sigma / b["full"].gamma_interface_sigma) ** 2
+    return SwitchOnSetter(share, not share < SETTER_SHARE)
+
+
 def reading_summary(R: EpochReading, separation: EpochReading, half_width: float, sdv: EntryCase,
                     budget: CoastBudget) -> ReadingSummary:
     """``ReadingSummary`` of reading ``R`` (``separation``: the separation reading; ``sdv``:
     the separation-dv case; ``budget``: R's coast budget)."""
-    b = R.results.switch_on
-    share = (b["imu_only"].gamma_interface_sigma / b["full"].gamma_interface_sigma) ** 2
+    b, setter = R.results.switch_on, switch_on_setter(R.results)
     nav = R.results.integrate_gravity["approach_nav_only"].gamma_interface_sigma
     merit_b = R.results.figures_of_merit()["gravity_model_coast/gravity/full"]
     return ReadingSummary(float(np.median(R.v_inf_sweep)), R.v_inf_fraction_below(separation.v_inf_default),
                           corridor_merit(half_width, b["full"].gamma_interface_sigma, sdv.gamma_interface_sigma),
-                          share, not share < SETTER_SHARE, not merit_b > 1, sdv.gamma_interface_sigma / nav,
+                          setter.imu_share, setter.imu_sets, not merit_b > 1, sdv.gamma_interface_sigma / nav,
                           sweep_spread(R.sweep, half_width), max(budget.terms, key=budget.terms.get))
 
 
@@ -379,6 +394,11 @@ def margin(mg: CorridorMargin, factors: Mapping[str, float]) -> Margin:
         verdict = "outside" if min(merit.values()) > 1 else "inside" if mg.worst(m) <= 1 else "across"
         out.append(MarginVerdict(mg.baseline(m), allan, one, p, mg.worst(m), verdict, "P" if p > one else "bias"))
     return Margin(tuple(out), factors[rk[1]], factors[rk[2]], mg.p_factor)
+
+
+def mechanization_margin(mg: CorridorMargin, factors: Mapping[str, float], mechanization: str) -> MarginVerdict:
+    """The ``MarginVerdict`` of one mechanization (a key of ``MARGIN_MECHANIZATIONS``) of ``margin``."""
+    return margin(mg, factors).mechanizations[MARGIN_MECHANIZATIONS.index(mechanization)]
 
 
 @dataclass(frozen=True)

@@ -1,11 +1,15 @@
 """The numbers the errata chapter quotes, glued under the keys its prose uses.
 
-The chapter makes one call, ``G = errata_glue.publish(C)``: every number and
-text the prose of ``book/ch6_errata.md`` quotes from the errata registry
-(``nav.memo.errata``, ``nav.memo.convention_notes``, ``nav.memo.reading_notes``) is glued
-through the chapter helper from the table :data:`NUMS` (prose key -> where the
-value lives, display unit, significant digits), so that the chapter holds no
-glue call of its own per value. ``G`` holds the entries by kind for the tables.
+The chapter makes one call, ``G = errata_glue.publish(C, registry, refuted, changes)``
+with the results it computed through ``C.run``: the errata registry of the memo's own
+assumptions (``nav.memo.errata.registry``: the entries of ``nav.memo.errata``,
+``nav.memo.convention_notes`` and ``nav.memo.reading_notes``, typed, SI), the claims the
+book refutes and the changes of data/. Every number and text the prose of
+``book/ch6_errata.md`` quotes from them is glued through the chapter helper from the
+table :data:`NUMS` (prose key -> where the value lives, display unit, significant
+digits), so that the chapter holds no glue call of its own per value. ``G`` holds the
+entries by kind for the tables. Nothing here computes: the values are read off the
+results (a "|field" is shown as its magnitude).
 """
 
 from __future__ import annotations
@@ -13,9 +17,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from nav.memo import convention_notes, errata, reading_notes
+from nav import data, units
+from nav.memo import errata
 from nav.memo.entry import Quantity
-from nav import units
 from . import fmt
 
 
@@ -127,19 +131,12 @@ class ErrataGlue:
     changes: tuple[Any, ...]
 
 
-def _first(items: list[Any]) -> Any:
-    return items[0] if items else None
-
-
-def _sources(A: Any, by_key: dict[str, Any]) -> dict[str, Any]:
-    """Named places a glued value is read from, besides the registry's entries
-    (``A``: the memo's own assumptions, ``nav.memo.memo_specs``)."""
-    slip = _first([e for e in errata.gyro_digits(A) if e.key.startswith("gyro_q2_digits_")])
-    intervals = convention_notes.implied_intervals(A)
-    iv = intervals.example if intervals else None
-    return {**by_key, "slip": slip, "slip_gyro": A.gyro(slip.values["gyro"]) if slip else None,
-            "intervals": intervals, "iv": iv, "iv_gyro": A.gyro(iv.values["gyro"]) if iv else None,
-            "same_digits": _first(reading_notes.same_digits(A)), "accelerometer": A.accelerometer,
+def _sources(R: Any, by_key: dict[str, Any]) -> dict[str, Any]:
+    """Named places a glued value is read from, besides the entries by key: the parts
+    of the registry ``R`` (``nav.memo.errata.Registry``) and the records of its assumptions."""
+    A = R.assumptions
+    return {**by_key, "slip": R.slip, "slip_gyro": R.slip_gyro, "intervals": R.intervals, "iv": R.interval_example,
+            "iv_gyro": R.interval_gyro, "same_digits": R.same_digits, "accelerometer": A.accelerometer,
             "star_tracker": A.star_tracker}
 
 
@@ -155,31 +152,29 @@ def _value(sources: dict[str, Any], source: str, field: str) -> Any:
     return abs(value) if absolute else value
 
 
-def _texts(A: Any, s: dict[str, Any]) -> dict[str, str]:
+def _texts(R: Any, s: dict[str, Any]) -> dict[str, str]:
     """The texts (names, index ranges) the prose quotes."""
-    vb, dig = s["velocity_block"].values, s["same_digits"]
+    vb, dig = s["velocity_block"].values, R.same_digits
     rng = "P({0}:{1},{0}:{1})"
+    name = lambda g: fmt.short_name(g.name) if g else fmt.DASH  # noqa: E731
     return {"vb_lit": rng.format(vb["first"], vb["last"]), "vb_ok": rng.format(vb["first_ok"], vb["last_ok"]),
-            "f34_axis": s["figure_3_4"].values["worst_axis"], "slip_name": fmt.short_name(s["slip_gyro"].name) if s["slip_gyro"] else fmt.DASH,
-            "iv_name": fmt.short_name(s["iv_gyro"].name),
-            "rn_q1_name": fmt.short_name(A.gyro(dig.values["gyro_q1"]).name) if dig else fmt.DASH,
-            "rn_q2_name": fmt.short_name(A.gyro(dig.values["gyro_q2"]).name) if dig else fmt.DASH}
+            "f34_axis": s["figure_3_4"].values["worst_axis"], "slip_name": name(R.slip_gyro),
+            "iv_name": fmt.short_name(R.interval_gyro.name),
+            "rn_q1_name": name(R.same_digits_gyro_q1) if dig else fmt.DASH,
+            "rn_q2_name": name(R.same_digits_gyro_q2) if dig else fmt.DASH}
 
 
-def publish(C: Any, refuted: list[Any], changes: tuple[Any, ...]) -> ErrataGlue:
-    """Glue every number and text of :data:`NUMS` and the counts through ``C``:
-    the registry's entries of the memo's own assumptions, the ``refuted`` claims
-    (``nav.approach.refuted_claims``) and the ``changes`` of data/ (``nav.memo.memo_specs``)."""
-    from nav import data
-    from nav.memo import memo_specs
-
-    A = memo_specs.memo_assumptions(C.A)
-    every = errata.entries(A)
+def publish(C: Any, registry: Any, refuted: list[Any], changes: tuple[Any, ...]) -> ErrataGlue:
+    """Glue every number and text of :data:`NUMS` and the counts through ``C``: the
+    entries of ``registry`` (``nav.memo.errata.registry`` of the memo's own assumptions),
+    the ``refuted`` claims (``nav.approach.refuted_claims``) and the ``changes`` of data/
+    (``nav.memo.memo_specs.data_changes``)."""
+    A, every = registry.assumptions, registry.entries
     by_key = {e.key: e for e in [*every, *refuted]}
     g = ErrataGlue(*({e.key: e for e in every if e.kind == k}
                      for k in (errata.ERRATUM, errata.CONVENTION, errata.READING_NOTE)),
                    {e.key: e for e in refuted}, tuple(changes))
-    s = _sources(A, by_key)
+    s = _sources(registry, by_key)
     C.num("horizon_h", A.scenario.horizon_s, "h", 3)
     C.nums({"n_errata": len(g.errata), "n_conventions": len(g.conventions), "n_notes": len(g.notes),
             "n_refuted": len(g.refuted), "n_changes": len(g.changes),
@@ -188,6 +183,6 @@ def publish(C: Any, refuted: list[Any], changes: tuple[Any, ...]) -> ErrataGlue:
     C.num("pi_tol", data.PSD_TOLERANCE)
     for key, (source, field, unit, digits) in NUMS.items():
         C.num(key, _value(s, source, field), unit, digits)
-    for key, text in _texts(A, s).items():
+    for key, text in _texts(registry, s).items():
         C.text(key, text)
     return g

@@ -208,16 +208,6 @@ def gyro_readings_table(A: Any, readings: Any, caption: str, name: str) -> MystT
                               [36] + [64 / n] * n, longtable=False)
 
 
-def reading_numbers(rs: Any) -> dict[str, float]:
-    """Glue keys of chapter 9: r_<reading>_min / _max (attitude ratio to the memo
-    reading over the gyros) and a_<reading> (worst-axis position ratio)."""
-    out = {}
-    for k, ratios in rs.gyro_ratio.items():
-        out[f"r_{k}_min"], out[f"r_{k}_max"] = min(ratios), max(ratios)
-    out.update({f"a_{k}": v for k, v in rs.accel_ratio.items()})
-    return out
-
-
 def accel_readings_table(rs: Any, caption: str, name: str) -> MystTable:
     """Per-axis position 1-sigma (km) under each accelerometer reading (``conventions.accel_readings``)
     and the worst-axis ratio to the memo's."""

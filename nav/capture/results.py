@@ -240,6 +240,22 @@ def _finite(x: Any) -> Any:
     return x
 
 
+@dataclass(frozen=True)
+class Magnitudes:
+    """Sizes the capture chapter quotes: the entry flight-path angle below the local horizontal
+    (-gamma_E > 0, rad: the pass enters descending) and the size of the planet's rotation
+    effect on the exit apoapsis altitude of the 45-deg constant-bank pass
+    (|``CaptureResults.rotation_effect``|, m)."""
+
+    entry_depression_angle: float
+    rotation_constant_bank_apoapsis: float
+
+
+def magnitudes(res: CaptureResults) -> Magnitudes:
+    """``Magnitudes`` of the capture results."""
+    return Magnitudes(-res.entry_flight_path_angle, abs(res.rotation_effect["constant_bank_45deg_apoapsis_m"]))
+
+
 def capture_results(A, phys, cap: inputs.Capture | None = None) -> CaptureResults:
     """All capture results of the loaded assumptions (nav.data ``A``, nav.data.scenario_data ``phys``)."""
     t0 = time.perf_counter()

@@ -2,8 +2,9 @@
 
 What belongs here: the strict TOML/CSV reading (``schema``, ``toml_lines``,
 ``matrix_csv``, ``data_errors``), the memo's assumptions (this module's ``load``) and the
-approach and entry physics inputs (``scenario_data``). May import ``nav.units`` and
-``nav.data`` only: no computation beyond the SI conversion of a spec.
+approach and entry physics inputs (``scenario_data``), the files of a data directory
+(``inventory``). May import ``nav.units`` and ``nav.data`` only: no computation beyond
+the SI conversion of a spec.
 
 ``data/`` is the single source of every assumption (memo section 2):
 
@@ -95,6 +96,11 @@ class StarTracker(Record):
         return self.update_period_s
 
     @property
+    def update_rate_hz(self) -> float:
+        """Update rate 1 / Delta (Hz)."""
+        return 1.0 / self.delta
+
+    @property
     def b(self) -> float:
         """Bias error b, per axis (rad)."""
         return self.bias_rad
@@ -130,6 +136,11 @@ class Gyro(Record):
         return self.bias_stability_deg_per_h / self.bias_stability_sigma_divisor
 
     @property
+    def bias_stability_interval_s(self) -> float:
+        """Bias stability interval T in s (of ``bias_stability_interval_h``)."""
+        return self.bias_stability_interval_h * units.HOUR
+
+    @property
     def q1(self) -> float:
         """Angle random walk intensity q1 (rad^2/s)."""
         return units.arw_to_q1(self.arw_sigma_deg_per_sqrt_h)
@@ -137,9 +148,7 @@ class Gyro(Record):
     @property
     def q2(self) -> float:
         """Bias stability (rate random walk) intensity q2 (rad^2/s^3)."""
-        return units.bias_stability_to_q2(
-            self.bias_sigma_deg_per_h, self.bias_stability_interval_h * units.HOUR
-        )
+        return units.bias_stability_to_q2(self.bias_sigma_deg_per_h, self.bias_stability_interval_s)
 
 
 @dataclass(frozen=True)
@@ -176,6 +185,11 @@ class Accelerometer(Record):
         return self.bias_stability_milli_g / self.bias_stability_sigma_divisor
 
     @property
+    def month_s(self) -> float:
+        """The data's month in s (``month_days``)."""
+        return self.month_days * units.DAY
+
+    @property
     def bias_stability_interval_s(self) -> float:
         """Bias stability interval in s, months of ``month_days`` (the data's convention)."""
         return self.bias_stability_interval_months * (self.month_days * units.DAY)
@@ -208,16 +222,12 @@ class Accelerometer(Record):
     @property
     def q2_memo_convention(self) -> float:
         """q2 with g = 9.8 m/s^2 and 30-day months: 1.1240e-14 m^2/s^5 (as printed)."""
-        return units.accel_q2_memo_convention(
-            self.bias_sigma_milli_g, self.bias_stability_interval_months
-        )
+        return units.accel_q2_memo_convention(self.bias_sigma_milli_g, self.bias_stability_interval_months)
 
     @property
     def c33(self) -> float:
         """Calibrated accel bias covariance c33(0) = (quant/window)^2 (m^2/s^4)."""
-        return units.calibration_c33(
-            self.velocity_quantization_m_per_s_per_count, self.bias_calibration_window_s
-        )
+        return units.calibration_c33(self.velocity_quantization_m_per_s_per_count, self.bias_calibration_window_s)
 
     @property
     def bias_calibration_sigma_m_per_s2(self) -> float:
@@ -259,10 +269,7 @@ class ApproachNav(Record):
         return self.state
 
     def _scale(self) -> np.ndarray:
-        return np.array(
-            [_POSITION_UNITS[self.position_unit]] * 3
-            + [_VELOCITY_UNITS[self.velocity_unit]] * 3
-        )
+        return np.array([_POSITION_UNITS[self.position_unit]] * 3 + [_VELOCITY_UNITS[self.velocity_unit]] * 3)
 
     @property
     def P_si(self) -> np.ndarray:
@@ -306,6 +313,11 @@ class Scenario(Record):
     def monte_carlo_times_s(self) -> np.ndarray:
         """``monte_carlo_steps`` equally spaced times ending at the horizon (s)."""
         return np.linspace(0.0, self.horizon_s, self.monte_carlo_steps + 1)[1:]
+
+    @property
+    def monte_carlo_step_s(self) -> float:
+        """The Monte Carlo time step (s): the first of ``monte_carlo_times_s``."""
+        return float(self.monte_carlo_times_s()[0])
 
 
 @dataclass(frozen=True)

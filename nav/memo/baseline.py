@@ -107,3 +107,15 @@ def convention_comparison(assumptions: Assumptions, t_s: float | None = None) ->
     t = assumptions.scenario.horizon_s if t_s is None else float(t_s)
     return ConventionComparison(t, convention_case(assumptions, t),
                                 convention_case(standard_convention(assumptions), t))
+
+
+def rel_diff_magnitudes(comparison: ConventionComparison, field_name: str) -> FloatArray | float:
+    """|standard / baseline - 1| of a field of ``ConventionCase`` (``ConventionComparison.rel_diff``;
+    dimensionless, per memo-frame axis for a 3-vector field)."""
+    return abs(comparison.rel_diff(field_name))
+
+
+def largest_rel_diff_magnitude(comparison: ConventionComparison, field_name: str) -> float:
+    """The largest ``rel_diff_magnitudes`` of a 3-vector field over the memo-frame axes."""
+    return max(rel_diff_magnitudes(comparison, field_name))
+

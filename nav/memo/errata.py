@@ -18,12 +18,13 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
 from nav import units
-from nav.data import Assumptions
+from nav.data import Assumptions, Gyro
 from nav.memo import convention_notes as conventions_, memo_specs, reading_notes as notes_
 from nav.memo.entry import (CONVENTION, ERRATUM, READING_NOTE, REFUTED, Entry, GyroPrint, checked,  # noqa: F401
                             gyro_prints, quantities, said, short)
@@ -164,3 +165,41 @@ def errata(A: Assumptions) -> list[Entry]:
 def reading_notes(A: Assumptions) -> list[Entry]:
     """The entries of kind reading note (section order)."""
     return entries(A, READING_NOTE)
+
+
+@dataclass(frozen=True)
+class Registry:
+    """The registry of a set of assumptions as the errata chapter quotes it.
+
+    ``assumptions``: those given (the chapter gives the memo's own,
+    ``memo_specs.memo_assumptions``); ``entries``: every entry of :data:`RULES`, in that
+    order (``entries``); besides them, the entries and records the chapter's prose quotes:
+    ``slip``, the first printed gyro q2 whose last digit slips (``gyro_digits``), and its
+    gyro; ``intervals``, the intervals implied by the printed gyro q2
+    (``convention_notes.implied_intervals``), with their example entry and its gyro;
+    ``same_digits``, the first gyro q1 and q2 printed with the same digits
+    (``reading_notes.same_digits``), with its q1 and q2 gyros. Each is None without one."""
+
+    assumptions: Assumptions
+    entries: tuple[Entry, ...]
+    slip: Entry | None
+    slip_gyro: Gyro | None
+    intervals: conventions_.ImpliedIntervals | None
+    interval_example: Entry | None
+    interval_gyro: Gyro | None
+    same_digits: Entry | None
+    same_digits_gyro_q1: Gyro | None
+    same_digits_gyro_q2: Gyro | None
+
+
+def registry(A: Assumptions) -> Registry:
+    """``Registry`` of ``A`` (module docstring; the values of its entries are SI ``Quantity``)."""
+    first = lambda items: items[0] if items else None  # noqa: E731
+    gyro = lambda entry, name: A.gyro(entry.values[name]) if entry else None  # noqa: E731
+    slip = first([e for e in gyro_digits(A) if e.key.startswith("gyro_q2_digits_")])
+    intervals = conventions_.implied_intervals(A)
+    example = intervals.example if intervals else None
+    digits = first(notes_.same_digits(A))
+    return Registry(A, tuple(entries(A)), slip, gyro(slip, "gyro"), intervals, example, gyro(example, "gyro"),
+                    digits, gyro(digits, "gyro_q1"), gyro(digits, "gyro_q2"))
+

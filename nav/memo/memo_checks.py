@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike
 from nav.model import attitude, translation
 from nav.memo import reconstruction
 from nav import units
-from nav.data import Assumptions
+from nav.data import Accelerometer, Assumptions
 from nav.memo.quotations import QUOTES
 from nav.model.sigmas import accel_params, gyro_params
 
@@ -53,6 +53,12 @@ def approach_correlation(A: Assumptions) -> CorrelationSummary:
     labels = list(nav.labels)
     return CorrelationSummary(float(R[labels.index("y"), labels.index("z")]), ev, int(small.sum()),
                               float(ev[small].max()) if small.any() else math.nan)
+
+
+def accel_q2_standard_rel_diff(acc: Accelerometer) -> float:
+    """|q2 with the standard convention / the memo's printed q2 - 1| of the accelerometer
+    (``Accelerometer.q2_standard``, ``memo_q2_m2_per_s5``; dimensionless)."""
+    return abs(acc.q2_standard / acc.memo_q2_m2_per_s5 - 1.0)
 
 
 def indefiniteness(P: Any, digits: int = 5) -> dict[str, float]:

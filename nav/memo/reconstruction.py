@@ -109,3 +109,9 @@ def position_readings(
         MEMO_FRAME_DIAGONAL: np.sqrt(memo_frame_diagonal_variance(P, t, q0, q1, q2, c33)),
     }
     return PositionReadings(t, sig)
+
+
+def largest_abs_rel(readings: PositionReadings, name: str) -> float:
+    """The largest |sigma / exact - 1| over the memo-frame axes of reading ``name``
+    (``PositionReadings.rel``; dimensionless)."""
+    return max(abs(readings.rel[name]))

@@ -153,6 +153,31 @@ class Budget:
         return self.terms[int(np.argmax(self.share[:, self.columns.index(column)]))]
 
 
+@dataclass(frozen=True)
+class TermShares:
+    """The share of one term (or of a set of terms) in each column's variance of a
+    ``Budget`` (dimensionless, per gyro key or memo-frame axis), its largest share and
+    the column where it is largest."""
+
+    shares: FloatArray
+    largest: float
+    column_of_largest: str
+
+
+def _term_shares(B: Budget, shares_: FloatArray) -> TermShares:
+    return TermShares(shares_, shares_.max(), B.columns[int(shares_.argmax())])
+
+
+def term_shares(B: Budget, term: str) -> TermShares:
+    """``TermShares`` of ``term`` in ``B`` (``Budget.of``)."""
+    return _term_shares(B, B.of(term))
+
+
+def other_shares(B: Budget, *terms: str) -> TermShares:
+    """``TermShares`` of every term of ``B`` but ``terms``, summed (``Budget.others``)."""
+    return _term_shares(B, B.others(*terms))
+
+
 def _t(assumptions: Assumptions, t_s: float | None) -> float:
     return assumptions.scenario.horizon_s if t_s is None else float(t_s)
 
@@ -178,6 +203,11 @@ def initial_bias_over_drift(assumptions: Assumptions, t_s: float | None = None) 
     initial-bias term relative to the drift term of eq. (1.1)."""
     t, st = _t(assumptions, t_s), assumptions.star_tracker
     return {g.key: 3 * attitude.steady_state(g.q1, g.q2, st.r)[2] / (g.q2 * t) for g in assumptions.gyros}
+
+
+def initial_bias_over_drift_max(assumptions: Assumptions, t_s: float | None = None) -> float:
+    """The largest ``initial_bias_over_drift`` over the gyros (3 p22 / (q2 t), dimensionless)."""
+    return max(initial_bias_over_drift(assumptions, t_s).values())
 
 
 def crossover_time(t: ArrayLike, a: ArrayLike, b: ArrayLike) -> float | None:
@@ -241,3 +271,22 @@ def drift_equals_calibration_s(q2: float, c33: float, quantity: str = "position"
     at t = 3 c33/q2 (velocity). Infinite for q2 = 0."""
     factor = {"position": 5.0, "velocity": 3.0}[quantity]
     return factor * c33 / q2 if q2 > 0 else math.inf
+
+
+@dataclass(frozen=True)
+class DriftCalibrationCrossover:
+    """When the accelerometer's bias-stability term equals its calibration term
+    (``drift_equals_calibration_s``): in the position variance, eq. (1.6), and in the
+    velocity variance c22 (s), and the position time over the horizon (dimensionless)."""
+
+    position_s: float
+    velocity_s: float
+    position_over_horizon: float
+
+
+def drift_calibration_crossover(assumptions: Assumptions) -> DriftCalibrationCrossover:
+    """``DriftCalibrationCrossover`` of the loaded accelerometer and horizon."""
+    acc = assumptions.accelerometer
+    t_pos = drift_equals_calibration_s(acc.q2, acc.c33, "position")
+    return DriftCalibrationCrossover(t_pos, drift_equals_calibration_s(acc.q2, acc.c33, "velocity"),
+                                     t_pos / assumptions.scenario.horizon_s)

@@ -21,6 +21,12 @@ def gyro_params(A: Assumptions, g: Gyro) -> tuple[float, float, float, float]:
     return g.q1, g.q2, st.r, st.b
 
 
+def cubic_crossover_times(A: Assumptions) -> dict[str, float]:
+    """Per gyro key, the time (s) at which the cubic term q2 t^3/3 of eq. (1.1) equals
+    its constant p11(0) + b^2 (``attitude.cubic_crossover_time``)."""
+    return {g.key: attitude.cubic_crossover_time(*gyro_params(A, g)) for g in A.gyros}
+
+
 def accel_params(A: Assumptions) -> tuple[float, float, float, float]:
     """(q0, q1, q2, c33) of the accelerometer (SI)."""
     a = A.accelerometer

@@ -248,6 +248,12 @@ class Summary:
         return max(self.van_loan_attitude, self.van_loan_translation) / self.eps
 
     @property
+    def sampled_post11_drop(self) -> float:
+        """How far the sampled filter's p11 just after an update falls below the
+        continuous value at most: -``sampled_post11`` (dimensionless)."""
+        return -self.sampled_post11
+
+    @property
     def mc_outside(self) -> int:
         """Monte Carlo times outside the band."""
         return self.mc_points - self.mc_inside

@@ -204,3 +204,37 @@ def read_noise_optimum(acc: Accelerometer) -> ReadNoiseOptimum:
     q = acc.velocity_quantization_m_per_s_per_count
     k = read_noise_factor(q, acc.read_noise_sigma_m_per_s)
     return ReadNoiseOptimum(k, optimum_window_s(q, acc.q2, k), optimum_sigma(q, acc.q2, k))
+
+
+@dataclass(frozen=True)
+class EstimatorNumbers:
+    """One estimator of a ``CalibrationWindow``: its optimum sigma and its sigma at the
+    memo's window in micro-g of the data's g, and its gains over the memo's estimator
+    (``CalibrationWindow.estimator_gain``, ``optimum_estimator_gain``, ``total_gain``;
+    dimensionless)."""
+
+    optimum_micro_g: float
+    memo_micro_g: float
+    estimator_gain: float
+    optimum_estimator_gain: float
+    total_gain: float
+
+
+@dataclass(frozen=True)
+class WindowNumbers:
+    """What chapter 4 quotes of a window trade: ``EstimatorNumbers`` per estimator, the
+    bias-drift term sqrt(q2 T / 3) of eq. (W1) at the memo's window and the sigma of the
+    read-noise optimum (``read_noise_optimum``), both in micro-g of the data's g."""
+
+    estimators: dict[str, EstimatorNumbers]
+    memo_drift_micro_g: float
+    read_noise_micro_g: float
+
+
+def window_numbers(cw: CalibrationWindow, read_noise: ReadNoiseOptimum) -> WindowNumbers:
+    """``WindowNumbers`` of ``cw`` and of the read-noise optimum ``read_noise``."""
+    ug = lambda sigma: float(cw.micro_g(sigma))  # noqa: E731
+    estimators = {key: EstimatorNumbers(ug(w.optimum_sigma_m_per_s2), ug(w.memo_sigma_m_per_s2),
+                                        cw.estimator_gain(key), cw.optimum_estimator_gain(key), cw.total_gain(key))
+                  for key, w in cw.trades.items()}
+    return WindowNumbers(estimators, ug(cw.memo.memo_drift_sigma_m_per_s2), ug(read_noise.sigma_m_per_s2))

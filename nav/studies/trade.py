@@ -88,6 +88,11 @@ def gyro_intervals_h(A: Assumptions) -> list[float]:
     return sorted({g.bias_stability_interval_h for g in A.gyros})
 
 
+def gyro_intervals_s(A: Assumptions) -> list[float]:
+    """``gyro_intervals_h`` in s."""
+    return [h * units.HOUR for h in gyro_intervals_h(A)]
+
+
 def gyro_spec_ranges(A: Assumptions) -> tuple[FloatArray, FloatArray]:
     """``spec_range`` of the gyros' 1-sigma ARW (deg/sqrt(h)) and bias stability (deg/h)."""
     return (spec_range([g.arw_sigma_deg_per_sqrt_h for g in A.gyros]),
@@ -117,9 +122,28 @@ class GyroSensitivity:
     bias: float
 
 
-def sensitivity_spans(el: dict[str, GyroSensitivity]) -> tuple[float, float, float]:
-    """(largest ARW elasticity, smallest and largest bias elasticity) over the gyros."""
-    return max(e.arw for e in el.values()), min(e.bias for e in el.values()), max(e.bias for e in el.values())
+ARW_ELASTICITY_MATTERS = 0.1
+"""The ARW of a gyro "matters" for its horizon attitude 1-sigma when the elasticity
+d ln sigma / d ln ARW is at least this (below it the error depends on the bias stability alone)."""
+
+
+@dataclass(frozen=True)
+class SensitivitySpans:
+    """Over the gyros: the largest ARW elasticity, the smallest and the largest bias
+    elasticity (dimensionless), and whether the ARW matters for some gyro (largest ARW
+    elasticity at least :data:`ARW_ELASTICITY_MATTERS`)."""
+
+    arw_max: float
+    bias_min: float
+    bias_max: float
+    arw_matters: bool
+
+
+def sensitivity_spans(el: dict[str, GyroSensitivity]) -> SensitivitySpans:
+    """``SensitivitySpans`` of ``gyro_sensitivities``."""
+    arw_max = max(e.arw for e in el.values())
+    return SensitivitySpans(arw_max, min(e.bias for e in el.values()), max(e.bias for e in el.values()),
+                            not arw_max < ARW_ELASTICITY_MATTERS)
 
 
 def gyro_sensitivities(A: Assumptions) -> dict[str, GyroSensitivity]:
@@ -138,6 +162,24 @@ def arw_matching_bias_term(A: Assumptions, key: str) -> float:
     of gyro ``key`` at the horizon: q1 = q2 t^2 / 3."""
     g, t = A.gyro(key), A.scenario.horizon_s
     return math.sqrt(g.q2 * t**2 / 3.0) / units.DEG * math.sqrt(units.HOUR)
+
+
+@dataclass(frozen=True)
+class ArwMatch:
+    """The ARW (deg/sqrt(h), 1-sigma) at which q1 t equals a gyro's bias-stability term
+    at the horizon (``arw_matching_bias_term``) and its ratio to the gyro's own ARW."""
+
+    arw_deg_per_sqrt_h: float
+    over_actual: float
+
+
+def arw_matching_bias_terms(A: Assumptions) -> dict[str, ArwMatch]:
+    """``ArwMatch`` per gyro key."""
+    out = {}
+    for g in A.gyros:
+        arw = arw_matching_bias_term(A, g.key)
+        out[g.key] = ArwMatch(arw, arw / g.arw_sigma_deg_per_sqrt_h)
+    return out
 
 
 def bias_sigma_elasticity(A: Assumptions, key: str) -> float:
@@ -178,6 +220,26 @@ class AccelSensitivity:
     floor: float
     doubled_window: float
     approach: float
+    doubled_window_s: float
+    """The doubled calibration window (s)."""
+
+
+@dataclass(frozen=True)
+class AccelSpecs:
+    """The data's accelerometer specs of ``position_trade`` (micro-g of g0): the calibration
+    accuracy sqrt(c33(0)) and the 1-sigma bias stability, and their ``spec_range`` grids."""
+
+    calibration_micro_g: float
+    stability_micro_g: float
+    calibration_range: FloatArray
+    stability_range: FloatArray
+
+
+def accel_spec_ranges(A: Assumptions) -> AccelSpecs:
+    """``AccelSpecs`` of the loaded accelerometer."""
+    acc = A.accelerometer
+    cal0, stab0 = acc.bias_calibration_micro_g, units.to_micro_g(units.milli_g(acc.bias_sigma_milli_g))
+    return AccelSpecs(cal0, stab0, spec_range([cal0]), spec_range([stab0]))
 
 
 def accel_sensitivity(A: Assumptions) -> AccelSensitivity:
@@ -194,7 +256,7 @@ def accel_sensitivity(A: Assumptions) -> AccelSensitivity:
     return AccelSensitivity(
         at(cal0, stab0), elasticity(lambda c: at(c, stab0), cal0), elasticity(lambda s: at(cal0, s), stab0),
         at(lo_c * 1e-6, lo_s * 1e-6), at(wide.accelerometer.bias_calibration_micro_g, stab0, wide),
-        elasticity(lambda k: at(cal0, stab0, scaled(k)), 1.0))
+        elasticity(lambda k: at(cal0, stab0, scaled(k)), 1.0), wide.accelerometer.bias_calibration_window_s)
 
 
 @dataclass(frozen=True)
@@ -207,16 +269,26 @@ class HorizonTrade:
     position: FloatArray
     velocity: FloatArray
 
-    def growth_to_last(self, t_s: float) -> tuple[float, float] | None:
-        """Largest ratio of the last horizon's 1-sigma to that at ``t_s`` (one of
-        the horizons): (attitude over gyros, position over axes); None if
-        ``t_s`` is not a horizon."""
-        hit = np.nonzero(np.isclose(self.t_s, t_s, rtol=1e-12, atol=0.0))[0]
-        if hit.size == 0:
-            return None
-        i = int(hit[0])
-        return (max(float(v[-1] / v[i]) for v in self.attitude.values()),
-                float(np.max(self.position[-1] / self.position[i])))
+
+
+@dataclass(frozen=True)
+class GrowthToLast:
+    """Largest ratio of the last horizon's 1-sigma to that at a horizon ``t_s``: attitude
+    over the gyros, position over the memo-frame axes (dimensionless); None if ``t_s`` is
+    not one of the horizons."""
+
+    attitude: float | None
+    position: float | None
+
+
+def growth_to_last(ht: HorizonTrade, t_s: float) -> GrowthToLast:
+    """``GrowthToLast`` of ``ht`` from the horizon ``t_s`` (s)."""
+    hit = np.nonzero(np.isclose(ht.t_s, t_s, rtol=1e-12, atol=0.0))[0]
+    if hit.size == 0:
+        return GrowthToLast(None, None)
+    i = int(hit[0])
+    return GrowthToLast(max(float(v[-1] / v[i]) for v in ht.attitude.values()),
+                        float(np.max(ht.position[-1] / ht.position[i])))
 
 
 def horizon_trade(A: Assumptions, horizons_h: Iterable[float] | None = None) -> HorizonTrade:

@@ -86,5 +86,41 @@ def compare_horizon(base: Assumptions, variants: dict[str, Assumptions], t_s: fl
     return Comparison(tuple(order), tuple(unit[q] for q in order), values)
 
 
+@dataclass(frozen=True)
+class TwoWhatIfs:
+    """Chapter 10's two in-memory what-ifs of ``A`` and the numbers its prose quotes.
 
+    ``gyro``: a copy of ``base_gyro`` (the last gyro of ``A``) with its bias stability divided
+    by ``factor`` (``better_gyro``), added as a third gyro in ``with_gyro``; ``with_window``:
+    the accelerometer's calibration window ``window_s`` divided by ``factor``
+    (``shorter_window_s``, s). At the horizon (``horizon_rows``): the attitude 1-sigma (rad)
+    of the base gyro in ``A`` and of the new gyro in ``with_gyro`` and their ratio; the RSS
+    position 1-sigma (m) of ``A`` and of ``with_window`` and their ratio (dimensionless)."""
+
+    factor: float
+    base_gyro: Gyro
+    gyro: Gyro
+    with_gyro: Assumptions
+    with_window: Assumptions
+    window_s: float
+    shorter_window_s: float
+    attitude_base: float
+    attitude_new: float
+    attitude_ratio: float
+    position_base: float
+    position_shorter_window: float
+    position_ratio: float
+
+
+def two_whatifs(A: Assumptions, factor: float) -> TwoWhatIfs:
+    """``TwoWhatIfs`` of ``A`` with the improvement ``factor``."""
+    base = A.gyros[-1]
+    gyro = better_gyro(base, factor)
+    A_gyro = with_gyro(A, gyro)
+    w0 = A.accelerometer.bias_calibration_window_s
+    A_cal = with_accelerometer(A, bias_calibration_window_s=w0 / factor)
+    att0, att1 = row_value(A, f"attitude, {base.name}"), row_value(A_gyro, f"attitude, {gyro.name}")
+    pos0, pos1 = row_value(A, "position RSS"), row_value(A_cal, "position RSS")
+    return TwoWhatIfs(factor, base, gyro, A_gyro, A_cal, w0, w0 / factor, att0, att1, att1 / att0,
+                      pos0, pos1, pos1 / pos0)
 
