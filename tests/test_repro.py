@@ -51,13 +51,14 @@ def _site(root: Path, date: str, result: str = "1.234", extra: bool = False) -> 
 def test_build_date_stamp_is_ignored(repro: ModuleType, tmp_path: Path) -> None:
     a = _site(tmp_path / "a", "2026-01-01 10:00 UTC")
     b = _site(tmp_path / "b", "2027-12-31 23:59 UTC")
-    assert repro.compare_html(a, b) == []
+    assert repro.compare_sites(a, b) == ([], [])
 
 
 def test_differing_page_and_missing_file_are_reported(repro: ModuleType, tmp_path: Path) -> None:
     a = _site(tmp_path / "a", "2026-01-01 10:00 UTC")
     b = _site(tmp_path / "b", "2026-01-01 10:00 UTC", result="1.235", extra=True)
-    problems = repro.compare_html(a, b)
+    problems, notes = repro.compare_sites(a, b)
+    assert notes == []  # strict: every file must agree
     assert any("only in build 2: extra.html" in p for p in problems)
     differs = [p for p in problems if "differs: index.html" in p]
     assert differs and "1.234" in differs[0] and "1.235" in differs[0]
@@ -67,7 +68,7 @@ def test_commit_stamp_is_not_ignored(repro: ModuleType, tmp_path: Path) -> None:
     a = _site(tmp_path / "a", "d")
     b = _site(tmp_path / "b", "d")
     (b / "index.html").write_text((b / "index.html").read_text().replace("abc123", "def456"))
-    assert repro.compare_html(a, b)
+    assert repro.compare_sites(a, b)[0]
 
 
 def test_pdf_comparison(repro: ModuleType, tmp_path: Path) -> None:
@@ -81,8 +82,8 @@ def test_pdf_comparison(repro: ModuleType, tmp_path: Path) -> None:
         return path
 
     a = pdf(tmp_path / "a.pdf", 612)
-    same, notes = repro.compare_pdf(a, a)
-    assert same and "byte-identical" in notes[0]
+    fails, notes = repro.compare_pdf(a, a)
+    assert fails == [] and "byte-identical" in notes[0]
     b = pdf(tmp_path / "b.pdf", 612)
     c = tmp_path / "c.pdf"
     w = pypdf.PdfWriter()
@@ -90,7 +91,7 @@ def test_pdf_comparison(repro: ModuleType, tmp_path: Path) -> None:
     w.add_blank_page(width=612, height=792)
     with c.open("wb") as fh:
         w.write(fh)
-    equal, notes = repro.compare_pdf(a, c)
-    assert not equal and any("page count differs: 1 vs 2" in n for n in notes)
-    equal_ab, _ = repro.compare_pdf(a, b)
-    assert equal_ab  # same content (at most the /ID differs)
+    fails, _ = repro.compare_pdf(a, c)
+    assert any("page count differs: 1 vs 2" in n for n in fails)
+    fails_ab, _ = repro.compare_pdf(a, b)
+    assert fails_ab == []  # same content (at most the /ID differs)
