@@ -16,7 +16,7 @@ import json
 import os
 import platform
 import sys
-import time
+import timeit
 from pathlib import Path
 from typing import Callable
 
@@ -30,12 +30,7 @@ from nav import data, report  # noqa: E402
 
 def best_of(fn: Callable[[], object], repeat: int = 3) -> float:
     """Best wall time (s) of ``repeat`` calls."""
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
+    return min(timeit.repeat(fn, "import gc; gc.enable()", number=1, repeat=repeat))  # gc on, as in use
 
 
 def run(points: int, paths: int) -> dict:
