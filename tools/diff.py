@@ -1,27 +1,16 @@
 #!/usr/bin/env python3
-"""``make diff`` / ``make diff-check``: what changed since another revision.
+"""``make diff`` / ``make diff-check``: what changed since another revision (README, "make diff").
 
-Compares the results record of this build (``_build/html/record.json``, made
-by ``make html``) with the record of ``--base`` (default: the latest release
-tag before HEAD, else ``HEAD~1``), built or reused by ``tools/records.py``.
-
-* prints the summary: changed / unchanged / added / removed values, the
-  changed assumptions of ``data/``, then the headlines: the changed ``nav
-  report`` results (the 30-h attitude first), the cells of the 30-h tables,
-  then the values as printed ("0.2917 → 0.2943 deg") with the relative change
-  of the value, ranked by ``tools/compare.py`` (near-zero values last);
-* ``make diff`` also writes the page "Changes since <base>" under
-  ``_build/changes/`` (the tracked stub ``book/_changes.md`` includes it, so
-  the work tree gets no generated file) and rebuilds the HTML with it
-  (``--pdf``: the HTML and the PDF in one run, the PDF with the page as an
-  appendix, and the site links that PDF); it says when the site links no
-  PDF; exit status 0;
-* ``--check`` (``make diff-check``): no page; exit status 1 when a value, a
-  table cell, a ``nav report`` result or a figure curve changed by more
-  than ``--rtol`` (default 1e-9).
-
-A base revision this clone does not have (a shallow clone) is one line on
-stderr and exit status 2.
+Compares the results record of this build (``_build/html/record.json``) with the
+record of ``--base`` (default: the latest release tag before HEAD, else
+``HEAD~1``), built or reused by ``tools/records.py``, ranked by ``tools/compare.py``.
+Prints the summary; ``make diff`` also writes the page "Changes since <base>" to
+``_build/changes/`` (included by the tracked stub ``book/_changes.md``, so the
+work tree gets no generated file) and rebuilds the HTML with it (``--pdf``: the
+HTML and the PDF, with the page as an appendix). ``--check`` writes no page and
+exits 1 when a value, table cell, ``nav report`` result or curve changed by more
+than ``--rtol``. A base revision this clone lacks (a shallow clone): one line
+on stderr, exit status 2.
 """
 
 from __future__ import annotations
@@ -111,26 +100,16 @@ def where_text(c: cmp.Change, chapters: dict[str, str]) -> str:
     return ", ".join(dict.fromkeys(out))
 
 
-def _header_of(table: dict[str, Any], col: int) -> str:
-    header = (table.get("header") or [[]])[-1]
-    return header[col] if col < len(header) else ""
-
-
-def _cell_col(c: cmp.Change) -> int:
+def _cell_labels(table: dict[str, Any], c: cmp.Change) -> tuple[str, str]:
+    """The column header of a changed cell and, when its table has a column "unit"
+    (the 30-h tables), " <its unit>" in the cell's row."""
     m = re.match(r".*\[(\d+),(\d+)\]", c.key)
-    return int(m.group(2)) if m else 0
-
-
-def _cell_unit(table: dict[str, Any], c: cmp.Change) -> str:
-    """The unit of a changed cell when its table has a column "unit" (the 30-h tables)."""
-    m = re.match(r".*\[(\d+),(\d+)\]", c.key)
+    row, col = (int(m.group(1)), int(m.group(2))) if m else (0, 0)
     header = (table.get("header") or [[]])[-1]
-    cols = [i for i, h in enumerate(header) if h.strip().lower() == "unit"]
     rows = (table.get("header") or []) + (table.get("rows") or [])
-    if not m or not cols or int(m.group(1)) >= len(rows) or cols[0] == int(m.group(2)):
-        return ""
-    row = rows[int(m.group(1))]
-    return f" {tex_plain(row[cols[0]])}" if cols[0] < len(row) and row[cols[0]] else ""
+    at = next((i for i, h in enumerate(header) if h.strip().lower() == "unit"), None)
+    unit = rows[row][at] if m and at not in (None, col) and row < len(rows) and at < len(rows[row]) else ""
+    return tex_plain(header[col] if col < len(header) else ""), f" {tex_plain(unit)}" if unit else ""
 
 
 def num4(value: Any) -> str:
@@ -169,10 +148,9 @@ def summary(d: cmp.Diff, base: dict, new: dict, rtol: float) -> str:
         lines.append(f"  horizon tables: {len(cells)} cells changed")
         tables = new.get("tables", {})
         for label, c in cells[:SHOW_CELLS]:
-            head = tex_plain(_header_of(tables.get(label, {}), _cell_col(c)))
-            row = c.key.split("] ", 1)[-1]
-            lines.append(f"    {fmt_rel(c.rel):>12}  {label} {row} [{head}]: "
-                         f"{tex_plain(fmt(c.old))} {ARROW} {tex_plain(fmt(c.new))}{_cell_unit(tables.get(label, {}), c)}")
+            head, unit = _cell_labels(tables.get(label, {}), c)
+            lines.append(f"    {fmt_rel(c.rel):>12}  {label} {c.key.split('] ', 1)[-1]} [{head}]: "
+                         f"{tex_plain(fmt(c.old))} {ARROW} {tex_plain(fmt(c.new))}{unit}")
         if len(cells) > SHOW_CELLS:
             lines.append(f"    ... and {len(cells) - SHOW_CELLS} more")
     if d.changed:
@@ -384,10 +362,9 @@ def page(d: cmp.Diff, base: dict, new: dict, rtol: float, pdf: bool = False) -> 
                 else _esc(label)
             lines += [f"In {ref}:", ""]
             lines += _list_table(["row", "column", f"{b} {ARROW} this build", "change"],
-                                 [[[_esc(tex_plain(c.key.split('] ', 1)[-1]))],
-                                   [_esc(tex_plain(_header_of(t, _cell_col(c))))],
+                                 [[[_esc(tex_plain(c.key.split('] ', 1)[-1]))], [_esc(_cell_labels(t, c)[0])],
                                    [f"{_esc(tex_plain(fmt(c.old)))} {ARROW} {_esc(tex_plain(fmt(c.new)))}"
-                                    + _esc(_cell_unit(t, c))],
+                                    + _esc(_cell_labels(t, c)[1])],
                                    [_esc(fmt_rel(c.rel))]] for c in tables[label]], [35, 25, 28, 12])
     lines += ["## Values changed", ""]
     by_chapter: dict[str, list[cmp.Change]] = {}
@@ -418,17 +395,12 @@ def data_reader(base_sha: str):
     return read
 
 
-def make(*targets: str, **env: str) -> None:
-    subprocess.run(["make", *targets], cwd=ROOT, check=True, env={**os.environ, **env})
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--base", default="")
     parser.add_argument("--rtol", type=float, default=1e-9)
     parser.add_argument("--check", action="store_true", help="exit 1 on a change larger than rtol; no page")
     parser.add_argument("--pdf", action="store_true", help="also put the page into the PDF (appendix)")
-    parser.add_argument("--json", type=Path, help="also write the comparison as JSON here")
     args = parser.parse_args(argv)
     base_rev = args.base or records.default_base()
     try:
@@ -441,18 +413,13 @@ def main(argv: list[str] | None = None) -> int:
     base = records.record_of(base_rev)
     d = cmp.compare(base, current, args.rtol, data_reader(base_sha))
     print(summary(d, base, current, args.rtol))
-    if args.json:
-        args.json.write_text(json.dumps({"base": base_rev, "changed": [c.__dict__ for c in d.changed],
-                                         "unchanged": d.unchanged, "added": d.added, "removed": d.removed,
-                                         "data": [c.__dict__ for c in d.data]}, indent=1, default=str) + "\n")
     if args.check:
         return 1 if d.any_change else 0
     PAGE.parent.mkdir(parents=True, exist_ok=True)
     PAGE.write_text(page(d, base, current, args.rtol, args.pdf), encoding="utf-8")
-    if args.pdf:  # both at once: the site publishes (and links) the PDF with the appendix
-        make("all", BOOK_CHANGES_PDF="1")
-    else:
-        make("html")
+    # with --pdf both at once: the site publishes (and links) the PDF with the appendix
+    subprocess.run(["make", "all" if args.pdf else "html"], cwd=ROOT, check=True,
+                   env={**os.environ, **({"BOOK_CHANGES_PDF": "1"} if args.pdf else {})})
     print("==> page: _build/html/_changes.html" + (" (and the PDF's appendix)" if args.pdf else ""))
     site_pdf = ROOT / "_build" / "html" / PDF_NAME
     if not site_pdf.is_file():
