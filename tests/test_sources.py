@@ -78,8 +78,7 @@ def repo(tmp_path: Path) -> Path:
 
 
 @pytest.mark.parametrize("rel", LATEX)
-def test_a_latex_change_unlinks_the_old_pdf(repo: Path, rel: str, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.delenv("BOOK_PDF", raising=False)
+def test_a_latex_change_unlinks_the_old_pdf(repo: Path, rel: str) -> None:
     assert _linked_pdf(repo) == repo / "_build" / "pdf" / PDF_NAME
     with open(repo / rel, "a", encoding="utf-8") as f:
         f.write("% edited\n")

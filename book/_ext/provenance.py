@@ -1,30 +1,25 @@
 """Sphinx extension: provenance stamp and memo-style PDF for the re-issue.
 
 * Stamps the git commit of the sources and the build date on every HTML page
-  (footer) and on the PDF title page. ``SOURCE_DATE_EPOCH`` (seconds since the
-  epoch, the reproducible-builds convention) replaces the clock when set.
-  ``BOOK_GIT_COMMIT`` replaces ``git rev-parse`` when set (e.g. a tarball).
-* Gives the PDF a memo title page (memo number, date, author, addressee) and
-  the revision: the memo number with the release tag of the commit (tags
-  ``rev-A``, ``rev-B``, ...; a commit after a release is a draft), the commit,
-  the build date and the change log: one line per release tag with its
-  message and, where ``make release`` stored it in the tag message, the
-  number of values changed against the previous release. The HTML front page
-  shows the same block. A plain build only reads tags, never builds old
-  revisions.
+  (footer) and on the PDF title page. ``SOURCE_DATE_EPOCH`` (the
+  reproducible-builds convention) replaces the clock, ``BOOK_GIT_COMMIT``
+  ``git rev-parse`` (e.g. a tarball), when set.
+* Gives the PDF a memo title page and the revision (README, "Cutting a
+  release"): the release tag ``rev-*`` of the commit (a later commit is a
+  draft), the commit, the build date and the change log of the release tags
+  with the changed-value count ``make release`` wrote into each; the HTML
+  front page shows the same block. A plain build only reads tags.
 * Writes the sources digest (``record_reader.sources_digest``) into the PDF's
   keywords, so that the HTML build can tell whether a PDF is its own.
-* Drops code-cell sources from the LaTeX/PDF output: the HTML keeps them
-  behind toggles, the PDF reads as a memo.
-* In the PDF, the bibliography of the ``references`` page becomes the
-  unnumbered closing chapter "References" (LaTeX sets it as its own chapter
-  anyway; without this the page would leave an empty numbered chapter).
+* Drops code-cell sources from the PDF (the HTML keeps them behind toggles),
+  and makes the bibliography of the ``references`` page the unnumbered closing
+  chapter (LaTeX sets it as its own chapter anyway: the page would leave an
+  empty numbered one).
 
 The stamp lives in configuration values that only affect writing (the
 theme's ``extra_footer`` and the LaTeX ``maketitle``), so a new stamp makes
-Sphinx rewrite every page but never re-read or re-execute a chapter. The
-Makefile rebuilds when the git commit (or the modified state) of the sources
-changes, so the stamp always names the commit the outputs were built from.
+Sphinx rewrite every page but never re-read or re-execute a chapter; the
+Makefile rebuilds when the commit (or the modified state) changes.
 """
 
 from __future__ import annotations
@@ -32,6 +27,7 @@ from __future__ import annotations
 import datetime as _dt
 from html import escape as html_escape
 import os
+import re
 import subprocess
 from pathlib import Path
 from typing import Any
@@ -49,44 +45,30 @@ import compat  # noqa: E402
 import record_reader  # noqa: E402
 
 RELEASE_TAGS = "rev-*"
-CHANGED = __import__("re").compile(r"^Changed values since (\S+): (\d+) of (\d+)", __import__("re").M)
+CHANGED = re.compile(r"^Changed values since (\S+): (\d+) of (\d+)", re.M)
 
 
 def _git(args: list[str], cwd: Path) -> str:
     try:
-        out = subprocess.run(
-            ["git", *args], cwd=cwd, capture_output=True, text=True, check=True
-        )
+        return subprocess.run(["git", *args], cwd=cwd, capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return ""
-    return out.stdout.strip()
 
 
 def provenance(srcdir: Path) -> dict[str, str]:
     """Commit, commit date and build date of the sources under ``srcdir``."""
     commit = os.environ.get("BOOK_GIT_COMMIT", "").strip()
-    commit_date = ""
     if not commit:
         commit = _git(["rev-parse", "--short=12", "HEAD"], srcdir) or "unknown"
-        if commit != "unknown":
-            dirty = _git(["status", "--porcelain", "--untracked-files=no"], srcdir)
-            if dirty:
-                commit += "+modified"
-    if commit.split("+")[0] != "unknown":
-        commit_date = _git(
-            ["log", "-1", "--format=%cd", "--date=format:%Y-%m-%d", commit.split("+")[0]],
-            srcdir,
-        )
+        if commit != "unknown" and _git(["status", "--porcelain", "--untracked-files=no"], srcdir):
+            commit += "+modified"
+    head = commit.split("+")[0]
     epoch = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
-    if epoch:
-        built = _dt.datetime.fromtimestamp(int(epoch), tz=_dt.timezone.utc)
-    else:
-        built = _dt.datetime.now(tz=_dt.timezone.utc)
-    return {
-        "commit": commit,
-        "commit_date": commit_date,
-        "build_date": built.strftime("%Y-%m-%d %H:%M UTC"),
-    }
+    built = _dt.datetime.fromtimestamp(int(epoch), tz=_dt.timezone.utc) if epoch else _dt.datetime.now(_dt.timezone.utc)
+    return {"commit": commit,
+            "commit_date": _git(["log", "-1", "--format=%cd", "--date=format:%Y-%m-%d", head], srcdir)
+            if head != "unknown" else "",
+            "build_date": built.strftime("%Y-%m-%d %H:%M UTC")}
 
 
 def revisions(srcdir: Path) -> dict[str, Any]:

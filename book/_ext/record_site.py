@@ -194,15 +194,7 @@ def write_code_pages(app: Sphinx, out: Path, digests: dict[str, dict[str, str]],
 # --------------------------------------------------------------------------
 # the typeset PDF in the site
 # --------------------------------------------------------------------------
-def pdf_candidates(app: Sphinx) -> list[Path]:
-    """The PDFs the LaTeX build published (``BOOK_PDF``, else ``_build/pdf/*.pdf``)."""
-    if os.environ.get("BOOK_PDF"):
-        return [Path(os.environ["BOOK_PDF"])]
-    return sorted((_root(app) / "_build" / "pdf").glob("*.pdf"))
-
-
 PDF_HREF = "@record-pdf@"  # replaced by the page's relative path to the PDF
-pdf_digest = record_reader.pdf_digest
 # Set by the Makefile when this make run also builds the PDF (``make``): the
 # HTML build runs beside the LaTeX build, links the PDF of that name and
 # leaves its copy and the check of its digest to publish.py (``--pdf``).
@@ -214,8 +206,9 @@ def _on_config_inited(app: Sphinx, config: Any) -> None:
     stamp = getattr(app, "provenance", {}).get("commit", "")
     digest = record_reader.sources_digest(_root(app), stamp)
     pending = os.environ.get(PENDING)
-    pdf = Path(pending) if pending else next(
-        (p for p in pdf_candidates(app) if pdf_digest(p) == digest), None)
+    pdf = Path(pending) if pending else next(  # the PDF the LaTeX build published, if ours
+        (p for p in sorted((_root(app) / "_build" / "pdf").glob("*.pdf")) if record_reader.pdf_digest(p) == digest),
+        None)
     app.record_pdf = pdf  # type: ignore[attr-defined]
     app.record_pdf_pending = bool(pending)  # type: ignore[attr-defined]
     if pdf is not None:
