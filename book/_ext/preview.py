@@ -1,24 +1,13 @@
 """`make preview`: serve the site on localhost, rebuild on save, reload the page.
 
-``preview.py ROOT [--port N] [--host H] [--interval S]``
-
-What ``quarto preview`` and ``sphinx-autobuild`` do, through the book's own
-pipeline and the standard library only:
-
-* builds once (``make html``: the incremental pipeline, whose publish step
-  swaps a whole site into ``_build/html``, so a half-built site is never
-  served), then serves ``_build/html`` on http://H:N/ (127.0.0.1 only by
-  default; ``--port 0`` picks a free port);
-* polls the mtimes of the sources every ``--interval`` seconds (the files of
-  ``mk/sources.mk``, the Makefile's inputs: ``book_sources.files``);
-  on a change runs ``make html`` again; its output goes to the terminal;
-* after each successful build bumps a version; every served HTML page carries
-  a small script that polls ``/__preview_version`` and reloads the page when
-  the version changes. A failed build keeps the last good site (the
-  pipeline's rule) and the page shows one line saying so;
-* Ctrl-C (SIGINT, or SIGTERM) stops the watcher and the server; a build under
-  way gets the signal too (the pipeline stops it and keeps the last good
-  site); the exit status is 0.
+``preview.py ROOT [--port N] [--host H] [--interval S]`` (README, "Writing with
+make preview"): what ``quarto preview`` and ``sphinx-autobuild`` do, through the
+book's own pipeline (``make html``, whose publish step swaps a whole site in, so
+a half-built site is never served) and the standard library only. The sources
+polled are the Makefile's (``book_sources.files``). Each served HTML page
+carries a script that polls ``/__preview_version`` and reloads when a build
+succeeded, or shows a bar when one failed. SIGINT or SIGTERM stops the watcher,
+the server and a build under way (exit status 0).
 """
 
 from __future__ import annotations

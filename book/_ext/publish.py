@@ -70,8 +70,7 @@ def _reuse_or_copy(src: Path, dest: Path):
 
 def check_pdf(site: Path, pdf: Path) -> str | None:
     """Why ``pdf`` may not be shipped with ``site`` (None: same sources digest)."""
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import record_reader
+    import record_reader  # beside this script
 
     try:
         want = json.loads((site / "record.json").read_text(encoding="utf-8"))["sources_digest"]
@@ -116,8 +115,7 @@ def main(argv: list[str]) -> int:
     while argv[:1] in (["--verify"], ["--pdf"]):
         opts[argv[0]], argv = argv[1], argv[2:]
     if "--verify" in opts:
-        sys.path.insert(0, str(Path(__file__).resolve().parent))
-        import preexec
+        import preexec  # beside this script
 
         if preexec.main([opts["--verify"], "--check"]) != 0:
             return 1
