@@ -109,7 +109,7 @@ SYSTEM_CMDS  ?= $(TEST_CMDS)
 # the first of dnf, pacman, brew found (else tlmgr); PKG_MANAGER= overrides.
 PKG_MANAGER  ?=
 
-.PHONY: all html pdf preview test check bench check-repro clean distclean help env system-deps build-deps
+.PHONY: all html pdf preview test check bench check-cold check-repro clean distclean help env system-deps build-deps
 
 # One build at a time per checkout: two builds sharing _build/stage would
 # corrupt each other. buildlock.py holds the lock, runs the build in its own
@@ -253,6 +253,10 @@ export PYTEST_PARALLEL
 bench: $(ENV_STAMP) | system-deps ## benchmark the build and the nav kernels
 	$(PY) bench/bench_build.py --json _build/bench.json
 
+RUNS ?= 5
+check-cold: $(ENV_STAMP) | system-deps ## RUNS cold builds in a scratch copy: each chapter executed once, before Sphinx
+	$(PY) bench/bench_build.py --runs $(RUNS) --no-tests --no-nav --json _build/check-cold.json
+
 check-repro: $(ENV_STAMP) | system-deps ## two clean builds of this commit must agree
 	$(PY) bench/check_repro.py
 
@@ -263,8 +267,5 @@ clean: ## remove build outputs and caches (never sources, data or .venv)
 distclean: clean ## also remove .venv/, .venv-X.Y/ and .tools/
 	rm -rf .venv .venv-[0-9]* .tools
 
-# Optional: scratch copies of the sources (bench/scratch.py) have no mk/.
--include mk/port.mk
-include mk/pipe.mk
-# review (#13): results record, make diff, make release
-include mk/review.mk
+# other interpreters and systems; review (#13): results record, make diff, make release
+include mk/port.mk mk/review.mk
