@@ -47,10 +47,8 @@ def run(points: int, paths: int) -> dict:
         "translation.velocity_variance": lambda: translation.velocity_variance(t, C0, acc.q1, acc.q2),
         "translation.propagate_exact 6x6": lambda: translation.propagate_exact(P, t, *imu),
     }
-    rows = []
-    for name, fn in closed.items():
-        dt = best_of(fn)
-        rows.append({"name": name, "n": points, "seconds": dt, "points_per_s": points / dt})
+    best = {name: best_of(fn) for name, fn in closed.items()}
+    rows = [{"name": name, "n": points, "seconds": dt, "points_per_s": points / dt} for name, dt in best.items()]
 
     def full_report() -> None:
         B = data.load()
@@ -66,24 +64,13 @@ def run(points: int, paths: int) -> dict:
     report_s = best_of(full_report)
 
     times = A.scenario.monte_carlo_times_s()
-    mc = []
-    for name, fn in {
-        "monte_carlo_attitude": lambda: verify.monte_carlo_attitude(g.q1, g.q2, st.r, st.b, times, paths, 1),
-        "monte_carlo_translation": lambda: verify.monte_carlo_translation(C0, acc.q0, acc.q1, acc.q2, times, paths, 1),
-    }.items():
-        dt = best_of(fn, repeat=1)
-        mc.append({"name": name, "paths": paths, "steps": int(times.size), "seconds": dt})
-
-    return {
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "cpus": os.cpu_count(),
-        "closed_forms": rows,
-        "closed_form_goal_points_per_s": 1e7,
-        "report_30h_seconds": report_s,
-        "monte_carlo": mc,
-        "monte_carlo_goal_seconds": 5.0,
-    }
+    mc = {"monte_carlo_attitude": lambda: verify.monte_carlo_attitude(g.q1, g.q2, st.r, st.b, times, paths, 1),
+          "monte_carlo_translation": lambda: verify.monte_carlo_translation(C0, acc.q0, acc.q1, acc.q2, times, paths, 1)}
+    return {"python": platform.python_version(), "numpy": np.__version__, "cpus": os.cpu_count(),
+            "closed_forms": rows, "closed_form_goal_points_per_s": 1e7, "report_30h_seconds": report_s,
+            "monte_carlo": [{"name": name, "paths": paths, "steps": int(times.size), "seconds": best_of(fn, repeat=1)}
+                            for name, fn in mc.items()],
+            "monte_carlo_goal_seconds": 5.0}
 
 
 def main() -> int:
