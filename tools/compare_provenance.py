@@ -33,10 +33,8 @@ def differences(old: dict[str, Any], new: dict[str, Any], ignore: set[str]) -> l
     out += [f"{k}: only in the new record" for k in sorted(b.keys() - a.keys())]
     for k in sorted(a.keys() & b.keys()):
         pa, pb = normalized(a[k], ignore), normalized(b[k], ignore)
-        for field in sorted(pa.keys() | pb.keys()):
-            if pa.get(field) != pb.get(field):
-                show = lambda v: "(curves differ)" if field == "curves" else json.dumps(v)  # noqa: E731
-                out.append(f"{k}: {field}: {show(pa.get(field))} -> {show(pb.get(field))}")
+        out += [f"{k}: curves differ" if f == "curves" else f"{k}: {f}: {json.dumps(pa.get(f))} -> {json.dumps(pb.get(f))}"
+                for f in sorted(pa.keys() | pb.keys()) if pa.get(f) != pb.get(f)]
     return out
 
 

@@ -1,13 +1,9 @@
 """The sources of the book, as ``mk/sources.mk`` defines them (the Makefile's inputs).
 
-The one definition of which files a build reads, for every part that asks:
-the sources digest that pairs the site with its PDF and the record's tree key
-(``record_reader``), ``publish.py``, the diff tools (``tools/records.py``) and
-the preview's watcher (``preview.py``). ``make print-sources`` prints the
-Makefile's list; ``tests/test_sources.py`` checks that the two agree.
-
-Standard library only (it runs before ``.venv`` exists and under any
-revision's environment).
+The one definition of which files a build reads, for every part that asks
+(mk/sources.mk lists them); ``tests/test_sources.py`` checks that this reading
+and the Makefile's agree. Standard library only (it runs before ``.venv``
+exists and under any revision's environment).
 """
 
 from __future__ import annotations

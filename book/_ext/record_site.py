@@ -195,10 +195,7 @@ def write_code_pages(app: Sphinx, out: Path, digests: dict[str, dict[str, str]],
 # the typeset PDF in the site
 # --------------------------------------------------------------------------
 PDF_HREF = "@record-pdf@"  # replaced by the page's relative path to the PDF
-# Set by the Makefile when this make run also builds the PDF (``make``): the
-# HTML build runs beside the LaTeX build, links the PDF of that name and
-# leaves its copy and the check of its digest to publish.py (``--pdf``).
-PENDING = "BOOK_PDF_PENDING"
+PENDING = "BOOK_PDF_PENDING"  # the PDF this make run builds beside the HTML (module docstring)
 
 
 def _on_config_inited(app: Sphinx, config: Any) -> None:
