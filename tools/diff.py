@@ -87,17 +87,13 @@ def shown(c: cmp.Change, side: str) -> str:
 
 
 def unit_of(c: cmp.Change) -> str:
-    return f" {c.unit}" if c.unit and c.unit not in ("1",) else ""
+    return f" {c.unit}" if c.unit and c.unit != "1" else ""
 
 
 def where_text(c: cmp.Change, chapters: dict[str, str]) -> str:
-    out = []
-    for w in c.where:
-        if isinstance(w, str):
-            out.append(w)
-        else:
-            out.append(w.get("number") or chapters.get(w.get("chapter", ""), w.get("chapter", "")))
-    return ", ".join(dict.fromkeys(out))
+    """Where a value appears, as the terminal shows it: "Table 3.2", "§3.1" or the chapter's title."""
+    return ", ".join(dict.fromkeys(w if isinstance(w, str) else w.get("number") or
+                                   chapters.get(w.get("chapter", ""), w.get("chapter", "")) for w in c.where))
 
 
 def _cell_labels(table: dict[str, Any], c: cmp.Change) -> tuple[str, str]:
