@@ -38,11 +38,6 @@ DATE_STAMP = re.compile(rb'(<span class="provenance-date">)[^<]*(</span>)')
 TEXT_SUFFIXES = {".html", ".js", ".css", ".txt", ".md", ".svg", ".json", ".inv", ".buildinfo", ".xml"}
 
 
-def normalize_html(data: bytes) -> bytes:
-    """The page without its build-date stamp."""
-    return DATE_STAMP.sub(rb"\1\2", data)
-
-
 def tree(root: Path) -> dict[str, Path]:
     return {p.relative_to(root).as_posix(): p for p in sorted(root.rglob("*")) if p.is_file()}
 
@@ -78,7 +73,7 @@ def compare_sites(a: Path, b: Path, strict: bool = True) -> tuple[list[str], lis
     for name in sorted(ta.keys() & tb.keys()):
         da, db = ta[name].read_bytes(), tb[name].read_bytes()
         if name.endswith(".html"):
-            da, db = normalize_html(da), normalize_html(db)
+            da, db = DATE_STAMP.sub(rb"\1\2", da), DATE_STAMP.sub(rb"\1\2", db)  # the pages less their date
         if da != db:
             page = name.endswith(".html")
             (fails if strict or page else notes).append(f"  differs: {name}\n{short_diff(da, db, name)}")

@@ -1,13 +1,17 @@
 # Interpreters and systems (included from the Makefile).
 
-.PHONY: check-cross print-venv
+.PHONY: check-cross check-provenance print-venv
 
-# The other interpreter: OTHER_PYTHON=/path/to/python3.X, else the script picks
-# 3.13 or 3.11 (whichever the default environment is not) from pyenv or PATH.
+# The other interpreter: OTHER_PYTHON=/path/to/python3.X, else the scripts pick
+# 3.13 or 3.11 (whichever the default environment is not; check-provenance:
+# 3.13) from pyenv or PATH.
 OTHER_PYTHON ?=
 
 check-cross: $(ENV_STAMP) | system-deps ## a clean build on OTHER_PYTHON= must give the same HTML and PDF text
 	$(PY) .ci/check_cross_python.py $(if $(OTHER_PYTHON),--python $(OTHER_PYTHON))
+
+check-provenance: $(ENV_STAMP) | system-deps ## RUNS (default 5) clean builds on OTHER_PYTHON= (3.13): every provenance line the same
+	$(PY) bench/provenance_runs.py --runs $(RUNS) $(if $(OTHER_PYTHON),--python $(OTHER_PYTHON))
 
 print-venv: ## print the environment directory of PYTHON (.venv or .venv-X.Y)
 	@echo $(VENV)
@@ -39,7 +43,3 @@ system-hint:
 	  brew)   echo "error: missing $(MISSING); install them with: brew install $(BREW_PACKAGES) && brew install --cask $(BREW_CASKS) && sudo tlmgr install $(strip $(TLMGR_PACKAGES)) (then CHROMIUM=\"/Applications/Google Chrome.app/Contents/MacOS/Google Chrome\")" ;; \
 	  *)      echo "error: missing $(MISSING); install TeX Live (scheme-basic) and then: tlmgr install $(strip $(TLMGR_PACKAGES)); plus poppler (pdftoppm) and Chromium or Chrome (CHROMIUM=/path/to/it)" ;; \
 	esac >&2
-
-.PHONY: check-provenance
-check-provenance: $(ENV_STAMP) | system-deps ## RUNS (default 5) clean builds on OTHER_PYTHON= (3.13): every provenance line the same
-	$(PY) bench/provenance_runs.py --runs $(RUNS) $(if $(OTHER_PYTHON),--python $(OTHER_PYTHON))

@@ -284,9 +284,8 @@ def _figures(d: cmp.Diff, base: dict, new: dict) -> list[str]:
             continue
         FIG_DIR.mkdir(parents=True, exist_ok=True)
         fig, ax = plt.subplots(figsize=(6.5, 3.6))
-        num = lambda v: isinstance(v, (int, float)) and math.isfinite(v)  # noqa: E731 (a NaN is recorded as text)
-        xs = [x for c in old_c + new_c for x in c["x"] if num(x)]
-        ys = [y for c in old_c + new_c for y in c["y"] if num(y)]
+        xs = [x for c in old_c + new_c for x in _numbers(c)[0] if math.isfinite(x)]
+        ys = [y for c in old_c + new_c for y in _numbers(c)[1] if math.isfinite(y)]
         for c in new_c:
             if len(c["x"]) > 1:
                 ax.plot(*_numbers(c), lw=1.2, label=None if c["label"].startswith("_") else c["label"])
