@@ -16,7 +16,7 @@ import json
 import os
 import platform
 import sys
-import time
+import timeit
 from pathlib import Path
 from typing import Callable
 
@@ -30,12 +30,7 @@ from nav import data, report  # noqa: E402
 
 def best_of(fn: Callable[[], object], repeat: int = 3) -> float:
     """Best wall time (s) of ``repeat`` calls."""
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
+    return min(timeit.repeat(fn, "import gc; gc.enable()", number=1, repeat=repeat))  # gc on, as in use
 
 
 def run(points: int, paths: int) -> dict:
@@ -52,10 +47,8 @@ def run(points: int, paths: int) -> dict:
         "translation.velocity_variance": lambda: translation.velocity_variance(t, C0, acc.q1, acc.q2),
         "translation.propagate_exact 6x6": lambda: translation.propagate_exact(P, t, *imu),
     }
-    rows = []
-    for name, fn in closed.items():
-        dt = best_of(fn)
-        rows.append({"name": name, "n": points, "seconds": dt, "points_per_s": points / dt})
+    best = {name: best_of(fn) for name, fn in closed.items()}
+    rows = [{"name": name, "n": points, "seconds": dt, "points_per_s": points / dt} for name, dt in best.items()]
 
     def full_report() -> None:
         B = data.load()
@@ -71,24 +64,13 @@ def run(points: int, paths: int) -> dict:
     report_s = best_of(full_report)
 
     times = A.scenario.monte_carlo_times_s()
-    mc = []
-    for name, fn in {
-        "monte_carlo_attitude": lambda: verify.monte_carlo_attitude(g.q1, g.q2, st.r, st.b, times, paths, 1),
-        "monte_carlo_translation": lambda: verify.monte_carlo_translation(C0, acc.q0, acc.q1, acc.q2, times, paths, 1),
-    }.items():
-        dt = best_of(fn, repeat=1)
-        mc.append({"name": name, "paths": paths, "steps": int(times.size), "seconds": dt})
-
-    return {
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "cpus": os.cpu_count(),
-        "closed_forms": rows,
-        "closed_form_goal_points_per_s": 1e7,
-        "report_30h_seconds": report_s,
-        "monte_carlo": mc,
-        "monte_carlo_goal_seconds": 5.0,
-    }
+    mc = {"monte_carlo_attitude": lambda: verify.monte_carlo_attitude(g.q1, g.q2, st.r, st.b, times, paths, 1),
+          "monte_carlo_translation": lambda: verify.monte_carlo_translation(C0, acc.q0, acc.q1, acc.q2, times, paths, 1)}
+    return {"python": platform.python_version(), "numpy": np.__version__, "cpus": os.cpu_count(),
+            "closed_forms": rows, "closed_form_goal_points_per_s": 1e7, "report_30h_seconds": report_s,
+            "monte_carlo": [{"name": name, "paths": paths, "steps": int(times.size), "seconds": best_of(fn, repeat=1)}
+                            for name, fn in mc.items()],
+            "monte_carlo_goal_seconds": 5.0}
 
 
 def main() -> int:
