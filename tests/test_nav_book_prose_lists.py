@@ -6,9 +6,7 @@ book's number formatter for the values.
 
 from types import SimpleNamespace
 
-import IPython.display
-
-from nav.book import chapter, fmt
+from nav.book import chapter, fmt, record_schema
 
 
 def test_series_follows_the_english_rule():
@@ -21,12 +19,11 @@ def test_series_follows_the_english_rule():
 
 def _gyro_list(monkeypatch, keys, values, unit="", digits=4, pattern="{value} ({name})"):
     """The text ``C.gyro_list`` glues for gyros ``keys`` (names "Gyro <KEY> (model)")."""
-    out = []
-    monkeypatch.setattr(IPython.display, "display", lambda data, raw, metadata: out.append(metadata))
+    monkeypatch.setattr(chapter, "RECORD", record_schema.ChapterRecord())
     C = chapter.Chapter(".")
     C.__dict__["A"] = SimpleNamespace(gyros=[SimpleNamespace(key=k, name=f"Gyro {k.upper()} (model)") for k in keys])
     C.gyro_list("k", values, unit, digits, pattern)
-    return out[0]["nav"]["text"]
+    return chapter.RECORD.values["k"]["text"]
 
 
 def test_gyro_list_keeps_the_gyro_order_and_grows_with_the_list(monkeypatch):

@@ -202,7 +202,7 @@ def _on_doctree_read(app: Sphinx, doctree: nodes.document) -> None:
     entry["values"] = rec.get("values", {})
     appears: dict[str, list[dict[str, Any]]] = {}
     for node in doctree.findall(nodes.Element):
-        if node.get("record_glue") is not None:
+        if node.get("record_glue") is not None and _text(node):  # an empty text shows nothing
             appears.setdefault(node["record_glue"], []).append(
                 {"chapter": doc, **_context(node), "text": _text(node)})
     entry["appears"] = appears
@@ -382,13 +382,23 @@ def resolved_captions(app: Sphinx) -> dict[str, dict[str, str]]:
     return kept
 
 
+def _made(env: Any) -> dict[str, dict[str, Any]]:
+    """The tables' and figures' records of every chapter, by label (labels are unique in the
+    book; the LaTeX builder resolves the whole book as one doctree under the root's name)."""
+    out: dict[str, dict[str, Any]] = {"tables": {}, "figures": {}, "table_values": {}}
+    for entry in env.__dict__.get("record_docs", {}).values():
+        for kind in out:
+            out[kind].update(entry.get(kind, {}))
+    return out
+
+
 def _on_doctree_resolved(app: Sphinx, doctree: nodes.document, docname: str) -> None:
     html = app.builder.format == "html"
     if not html and app.builder.name != "latex":
         return
     if html:
         _keep_captions(app, doctree, docname)
-    made = app.env.__dict__.get("record_docs", {}).get(docname, {})
+    made = _made(app.env)
     for i, table in enumerate(list(doctree.findall(nodes.table))):
         titles = [c for c in table.children if isinstance(c, nodes.title)]
         label = _table_id(table, docname, i)
