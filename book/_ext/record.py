@@ -551,4 +551,4 @@ def setup(app: Sphinx) -> dict[str, Any]:
     record_site.connect(app)
     app.connect("build-finished", _on_build_finished)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1",
-            "env_version": 3}  # bump when what is read changes: Sphinx re-reads every page
+            "env_version": 4}  # bump when what is read changes: Sphinx re-reads every page
