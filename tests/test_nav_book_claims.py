@@ -125,3 +125,27 @@ def test_definiteness_follows_the_sign_of_the_smallest_eigenvalue():
     assert claims.correlation_strength(0.987) == "shows a strong correlation."
     assert claims.correlation_strength(-0.95) == "shows a strong correlation."
     assert claims.correlation_strength(0.3).startswith("shows no strong correlation")
+
+
+def test_drift_limit_words_the_share_of_the_drift_term():
+    """Written out by hand: above the 90 % threshold for every gyro the ratio is "close to" sqrt(3)
+    = 1.732, otherwise "below" it; the shares are printed as the span of the gyros."""
+    close = claims.drift_limit([0.978, 0.996])
+    assert close.startswith("close to {math}`\\sqrt 3` = 1.732") and "makes 97.8 to 99.6 %" in close
+    below = claims.drift_limit([0.5, 0.99])
+    assert below.startswith("below {math}`\\sqrt 3` = 1.732") and "makes 50 to 99 %" in below
+    assert claims.drift_limit([0.9]).startswith("below") and "makes 90 %" in claims.drift_limit([0.9])
+
+
+def test_allan_ratio_lies_between_one_and_the_drift_limit():
+    """Oracle: tripling q2 triples the drift term q2 t^3/3 and raises the steady-state terms by
+    less (they grow sublinearly in q2), the others unchanged: 1 <= ratio <= sqrt(3) for every
+    gyro, nearer sqrt(3) the larger the drift share (chapter 9's claim)."""
+    from nav.memo import conventions
+
+    A = data.load(ROOT / "data")
+    ratios = conventions.reading_summary(A).gyro_ratio[conventions.ALLAN]
+    shares = bud.attitude_budget(A).of(att.BIAS_STABILITY)
+    for r, s in zip(ratios, shares):
+        assert 1.0 <= r <= math.sqrt(3.0) + 1e-12
+        assert r >= math.sqrt(1.0 + 2.0 * s) - 1e-12  # at least the drift term's own growth

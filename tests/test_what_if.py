@@ -565,6 +565,10 @@ def _sentences_agree_with_values(record: dict) -> list[str]:
     # chapter 7: the attitude conclusion and its 90 % threshold
     check(("nothing but the gyro bias stability" in txt("ch7_error_budget::att_conclusion"))
           == (val("ch7_error_budget::att_q2_min") > claims.ATTITUDE_SHARE_FOR_BIAS_ONLY), "ch7 att_conclusion")
+    # chapter 9: the Allan reading's ratio "close to" sqrt(3) exactly when the drift term holds
+    # more than the threshold for every gyro (chapter 7's share of the same budget)
+    check(txt("ch9_conventions::allan_reason").startswith("close to")
+          == (val("ch7_error_budget::att_q2_min") > claims.ATTITUDE_SHARE_FOR_BIAS_ONLY), "ch9 allan_reason")
     # the largest term of position and velocity, per axis, wherever a sentence names it
     lead = {"position": _leaders(record, "tab-7-position"), "velocity": _leaders(record, "tab-7-velocity")}
     for key, quantity in (("ch7_error_budget::pos_lead", "position"), ("ch7_error_budget::vel_lead", "velocity"),

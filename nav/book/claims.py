@@ -99,6 +99,19 @@ def attitude_levers(A: Any, B: Any, threshold: float = ATTITUDE_SHARE_FOR_BIAS_O
             f"another term counts as well: {fmt.series(rest)}")
 
 
+def drift_limit(q2_shares: Sequence[float], threshold: float = ATTITUDE_SHARE_FOR_BIAS_ONLY) -> str:
+    """Chapter 9's reason for the attitude ratio of the Allan reading (q2 tripled): were the
+    drift term q2 t^3/3 all of the variance, the 1-sigma would grow by sqrt(3); its shares of
+    the variance at the horizon (``q2_shares``, one per gyro) say how close the ratio comes:
+    "close to sqrt(3) = 1.732 ..." when every share is above ``threshold``, else "below"."""
+    lo, hi = _pct(min(q2_shares)), _pct(max(q2_shares))
+    span = lo if lo == hi else f"{lo} to {hi}"
+    root3 = f"{{math}}`\\sqrt 3` = {fmt.number(math.sqrt(3.0), 4)}"
+    near = "close to" if min(q2_shares) > threshold else "below"
+    return (f"{near} {root3}, the growth of a drift term alone; the drift term makes {span} % of the "
+            "attitude variance at the horizon")
+
+
 def pass_terms_against(c3: Any, names: Mapping[str, str], unit: str = "m/s", digits: int = 3) -> str:
     """Comment 3: how the pass terms (``nav.approach.entry_trades.Comment3Summary``)
     compare with the IMU-only velocity error of the memo's coast (``coast_integrate``):
