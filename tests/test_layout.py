@@ -168,14 +168,6 @@ def _nav_callees(source: str) -> list[tuple[int, str]]:
         names |= {n.id for n in ast.walk(fn) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Store)}
         return names
 
-    def dotted(node: ast.AST) -> list[str] | None:
-        parts = []
-        while isinstance(node, ast.Attribute):
-            parts.append(node.attr)
-            node = node.value
-        if isinstance(node, ast.Name):
-            return [node.id, *reversed(parts)]
-        return None
 
     top = {k: v for k, v in bindings(ast.Module(body=[s for s in tree.body if isinstance(s, (ast.Import, ast.ImportFrom))],
                                                 type_ignores=[])).items()}
@@ -188,7 +180,7 @@ def _nav_callees(source: str) -> list[tuple[int, str]]:
             if not isinstance(call, ast.Call) or id(call) in seen:
                 continue
             seen.add(id(call))
-            parts = dotted(call.func)
+            parts = _dotted(call.func)
             if parts and parts[0] in names:
                 found.append((call.lineno, ".".join([names[parts[0]], *parts[1:]])))
     return sorted(found)
